@@ -1,0 +1,77 @@
+// `Elastic`: the linear peridynamic solid (LPS), ordinary state-based, as Peridigm's Elastic
+// material. Arithmetic in lps_kernels.hpp.
+#include "core/errors.hpp"
+#include "materials/elastic/lps_kernels.hpp"
+#include "materials/elastic_constants.hpp"
+#include "materials/material.hpp"
+#include "materials/material_common.hpp"
+
+namespace kerf {
+
+namespace {
+
+const std::string kWeightedVolume = "Weighted_Volume";
+const std::string kDilatation = "Dilatation";
+const std::string kEnergy = "Stored_Elastic_Energy";
+
+class Elastic : public Material {
+ public:
+  static ComponentSpec spec() {
+    ComponentSpec s("Elastic", "linear peridynamic solid (LPS): ordinary state-based, dilatation + deviatoric parts");
+    add_common_material_params(s);
+    add_elastic_constant_params(s)
+        .optional_bool("Apply Shear Correction Factor", false, "Peridigm's surface shear correction (not supported when true)")
+        .optional_double("Thermal Expansion Coefficient", 0.0, "1/K", "thermal expansion (not supported when non-zero)");
+    return s;
+  }
+
+  Elastic(const Teuchos::ParameterList& p, const std::string& path)
+      : density_(get_double(p, "Density", path)), c_(read_elastic_constants(p, path)) {
+    if (get_bool(p, "Apply Shear Correction Factor", path))
+      throw NotSupported(join_path(path, "Apply Shear Correction Factor"), "true");
+    if (get_double(p, "Thermal Expansion Coefficient", path) != 0.0)
+      throw NotSupported(join_path(path, "Thermal Expansion Coefficient"),
+                         std::to_string(get_double(p, "Thermal Expansion Coefficient", path)));
+  }
+
+  void declare_fields(FieldStore& f) const override {
+    f.declare({kWeightedVolume, 1});
+    f.declare({kDilatation, 1});
+  }
+  std::vector<FieldSpec> optional_outputs() const override { return {{kEnergy, 1}}; }
+
+  void initialize(const BlockContext& b) override {
+    FieldStore& f = *b.fields;
+    with_influence_function(b, [&](const auto& omega) {
+      lps::weighted_volume(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates), f.get(field::volume),
+                           f.get(field::horizon), omega, f.get(kWeightedVolume));
+    });
+  }
+
+  void compute_force(const BlockContext& b) override {
+    FieldStore& f = *b.fields;
+    const float* damage = f.has_bond_field(field::bond_damage) ? f.bond(field::bond_damage) : nullptr;
+    double* energy = f.has(kEnergy) ? f.get(kEnergy) : nullptr;
+    with_influence_function(b, [&](const auto& omega) {
+      lps::dilatation(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates), f.get(field::current_position),
+                      f.get(field::volume), damage, f.get(kWeightedVolume), f.get(field::horizon), omega,
+                      f.get(kDilatation));
+      lps::force(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates), f.get(field::current_position),
+                 f.get(field::volume), damage, f.get(kWeightedVolume), f.get(kDilatation), f.get(field::horizon),
+                 c_.bulk, c_.shear, omega, f.get(field::force_density), energy);
+    });
+  }
+
+  double density() const override { return density_; }
+  double bulk_modulus() const override { return c_.bulk; }
+
+ private:
+  double density_;
+  ElasticConstants c_;
+};
+
+}  // namespace
+
+KERF_REGISTER(Material, "Elastic", Elastic)
+
+}  // namespace kerf

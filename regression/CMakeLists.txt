@@ -1,0 +1,2 @@
+# The comparator and the regression cases.
+add_subdirectory(kerf_diff)

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Installs Kerf's Debian 12 build dependencies (only the missing ones), then configures and builds.
+# Usage: scripts/setup.sh [--no-build] [--debug]
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+
+# Why each package is here: see README.md, "Dependencies".
+packages=(
+  build-essential cmake
+  trilinos-all-dev libptscotch-dev libscotch-dev   # Tpetra/Teuchos/Zoltan2/NOX/Belos/Ifpack2; Scotch is linked by Trilinos' targets
+  libexodusii-dev libnetcdf-dev                    # Exodus II mesh and output files
+  libopenmpi-dev openmpi-bin                       # MPI
+  libboost-dev                                     # Boost (header-only parts)
+  libgtest-dev                                     # unit tests
+  libmuparser-dev                                  # expressions of x, y, z, t in BCs
+  libnanoflann-dev                                 # k-d tree neighbor search
+  libeigen3-dev                                    # small dense linear algebra (3x3, 6x6 solves)
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+build_type=Release
+do_build=1
+for a in "$@"; do
+  case "$a" in
+    --no-build) do_build=0 ;;
+    --debug) build_type=Debug ;;
+    *) echo "setup: unknown option $a" >&2; exit 2 ;;
+  esac
+done
+[ $do_build -eq 1 ] || exit 0
+
+cmake -S "$here" -B "$here/build" -DCMAKE_BUILD_TYPE=$build_type
+cmake --build "$here/build" -j "$(nproc)"

@@ -1,0 +1,531 @@
+#include "app/simulation.hpp"
+
+#include "core/errors.hpp"
+#include "core/expression.hpp"
+#include "discretization/bond_filters.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <unordered_map>
+
+namespace kerf {
+
+namespace {
+
+bool starts_with(const std::string& s, const std::string& p) { return s.rfind(p, 0) == 0; }
+
+// Peridigm compares node set names tidied: upper case, spaces as underscores.
+std::string tidy(std::string s) {
+  for (char& c : s) c = c == ' ' ? '_' : static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+bool is_node_set_definition(const std::string& name) { return tidy(name).find("NODE_SET") != std::string::npos; }
+
+std::vector<std::string> split_words(const std::string& s) {
+  std::vector<std::string> out;
+  std::istringstream is(s);
+  std::string w;
+  while (is >> w) out.push_back(w);
+  return out;
+}
+
+// Picks a plugin by deck name, with a did-you-mean naming what exists.
+template <class Base>
+const typename Registry<Base>::Entry& lookup(const std::string& kind, const std::string& name, const std::string& path) {
+  const auto* e = Registry<Base>::instance().find(name);
+  if (e) return *e;
+  auto names = Registry<Base>::instance().names();
+  std::string all;
+  for (const auto& n : names) all += (all.empty() ? "'" : ", '") + n + "'";
+  throw DeckError(path, "unknown " + kind + " '" + name + "'" + did_you_mean_hint(name, names) + "; Kerf has " + all);
+}
+
+template <class Base>
+std::unique_ptr<Base> make_plugin(const std::string& kind, const std::string& name, Teuchos::ParameterList& params,
+                                  const std::string& path, const std::string& type_path) {
+  const auto& entry = lookup<Base>(kind, name, type_path);
+  entry.spec().check(params, path);
+  return entry.make(params, path);
+}
+
+ComponentSpec top_level_spec() {
+  return ComponentSpec("deck", "the top level of a Kerf/Peridigm input deck")
+      .optional_bool("Verbose", false, "accepted for Peridigm decks")
+      .sublist("Discretization", "the points: Exodus mesh, text file or generated grid", true)
+      .sublist("Materials", "material models by name", true)
+      .sublist("Damage Models", "damage models by name")
+      .sublist("Blocks", "which material, damage model and horizon each block uses", true)
+      .sublist("Boundary Conditions", "initial and boundary conditions, node set definitions")
+      .allow_pattern([](const std::string& n) { return starts_with(n, "Solver"); }, "Solver...: solver lists, run in order")
+      .allow_pattern([](const std::string& n) { return starts_with(n, "Output"); }, "Output...: output lists");
+}
+
+const std::vector<std::string>& unsupported_top_level() {
+  static const std::vector<std::string> names = {"Contact", "Restart", "Compute Class Parameters", "Compute",
+                                                 "Compute Class"};
+  return names;
+}
+
+ComponentSpec solver_list_spec() {
+  ComponentSpec s("Solver", "a solver list: times and one integrator sublist");
+  s.optional_bool("Verbose", false, "accepted for Peridigm decks")
+      .required_double("Initial Time", "s", "time at the start of this solver list")
+      .required_double("Final Time", "s", "time at the end of this solver list")
+      .optional_bool("Initialize Predictor From Previous Solver", false, "accepted (explicit solvers need no predictor)");
+  for (const auto& n : Registry<Solver>::instance().names()) s.sublist(n, "the " + n + " integrator");
+  for (const char* n : {"QuasiStatic", "NOXQuasiStatic", "Implicit", "ImplicitDiagonal"})
+    if (!Registry<Solver>::instance().find(n)) s.sublist(n, std::string(n) + " (not supported yet)");
+  return s;
+}
+
+ComponentSpec output_list_spec() {
+  return ComponentSpec("Output", "an output file")
+      .optional_string("Output File Type", "ExodusII", "file type", {"ExodusII"})
+      .optional_string("Output Format", "BINARY", "accepted for Peridigm decks", {"BINARY", "ASCII"})
+      .required_string("Output Filename", "file name without the .e extension")
+      .optional_int("Output Frequency", 1, "write every this many steps", 1)
+      .optional_bool("Parallel Write", true, "accepted for Peridigm decks: Kerf always writes one merged file")
+      .optional_int("Initial Output Step", 0, "not supported when non-zero")
+      .sublist("Output Variables", "variables to write (name: true)", true);
+}
+
+ComponentSpec block_spec() {
+  return ComponentSpec("Block", "which points use which material")
+      .required_string("Block Names", "space-separated mesh block names (block_1 block_2 ...)")
+      .required_string("Material", "a material name from Materials")
+      .optional_string("Damage Model", "", "a damage model name from Damage Models")
+      .required_expression("Horizon", "m", "horizon: a number or an expression of x, y, z");
+}
+
+}  // namespace
+
+Simulation::Simulation(const Deck& deck, const RunOptions& options, MPI_Comm comm)
+    : deck_(deck), options_(options), comm_(comm), scene_(new Scene) {
+  MPI_Comm_rank(comm, &rank_);
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::check_top_level() {
+  Teuchos::ParameterList& p = *deck_.params;
+  for (const auto& n : unsupported_top_level())
+    if (p.isParameter(n)) throw NotSupported(n, p.isSublist(n) ? "(list)" : "(value)", "not supported yet");
+  top_level_spec().check(p, "");
+}
+
+void Simulation::build_models() {
+  Teuchos::ParameterList& p = *deck_.params;
+  // Discretization.
+  Teuchos::ParameterList& disc = p.sublist("Discretization");
+  const std::string type = get_string(disc, "Type", "Discretization");
+  discretization_ = make_plugin<Discretization>("discretization type", type, disc, "Discretization", "Discretization/Type");
+  scene_->omega = InfluenceFunction(get_string(disc, "Influence Function", "Discretization"),
+                                    "Discretization/Influence Function");
+
+  // Materials.
+  Teuchos::ParameterList& mats = p.sublist("Materials");
+  for (auto it = mats.begin(); it != mats.end(); ++it) {
+    const std::string name = mats.name(it);
+    const std::string path = join_path("Materials", name);
+    if (!mats.isSublist(name)) throw DeckError(path, "expected a parameter list describing one material");
+    Teuchos::ParameterList& m = mats.sublist(name);
+    const std::string model = get_string(m, "Material Model", path);
+    scene_->materials.push_back(make_plugin<Material>("material model", model, m, path, join_path(path, "Material Model")));
+    material_by_name_[name] = scene_->materials.back().get();
+  }
+  if (material_by_name_.empty()) throw DeckError("Materials", "no material defined");
+
+  // Damage models.
+  if (p.isSublist("Damage Models")) {
+    Teuchos::ParameterList& dms = p.sublist("Damage Models");
+    for (auto it = dms.begin(); it != dms.end(); ++it) {
+      const std::string name = dms.name(it);
+      const std::string path = join_path("Damage Models", name);
+      if (!dms.isSublist(name)) throw DeckError(path, "expected a parameter list describing one damage model");
+      Teuchos::ParameterList& d = dms.sublist(name);
+      const std::string model = get_string(d, "Damage Model", path);
+      scene_->damage_models.push_back(
+          make_plugin<DamageModel>("damage model", model, d, path, join_path(path, "Damage Model")));
+      damage_by_name_[name] = scene_->damage_models.back().get();
+    }
+  }
+
+  // Blocks: names are checked against the materials now, against the mesh in build_scene.
+  Teuchos::ParameterList& blocks = p.sublist("Blocks");
+  std::vector<std::string> material_names, damage_names;
+  for (const auto& kv : material_by_name_) material_names.push_back(kv.first);
+  for (const auto& kv : damage_by_name_) damage_names.push_back(kv.first);
+  for (auto it = blocks.begin(); it != blocks.end(); ++it) {
+    const std::string name = blocks.name(it);
+    const std::string path = join_path("Blocks", name);
+    if (!blocks.isSublist(name)) throw DeckError(path, "expected a parameter list describing a group of blocks");
+    Teuchos::ParameterList& b = blocks.sublist(name);
+    block_spec().check(b, path);
+    const std::string mat = get_string(b, "Material", path);
+    if (!material_by_name_.count(mat))
+      throw DeckError(join_path(path, "Material"), "no material named '" + mat + "' in Materials" +
+                                                       did_you_mean_hint(mat, material_names));
+    const std::string dm = get_string(b, "Damage Model", path);
+    if (!dm.empty() && !damage_by_name_.count(dm))
+      throw DeckError(join_path(path, "Damage Model"), "no damage model named '" + dm + "' in Damage Models" +
+                                                           did_you_mean_hint(dm, damage_names));
+    Expression(get_string(b, "Horizon", path), {"x", "y", "z"}, join_path(path, "Horizon"));
+  }
+
+  // Boundary conditions: "... Node Set" entries define node sets; sublists are conditions.
+  if (p.isSublist("Boundary Conditions")) {
+    Teuchos::ParameterList& bcs = p.sublist("Boundary Conditions");
+    for (auto it = bcs.begin(); it != bcs.end(); ++it) {
+      const std::string name = bcs.name(it);
+      const std::string path = join_path("Boundary Conditions", name);
+      if (!bcs.isSublist(name)) {
+        if (is_node_set_definition(name)) continue;
+        if (name == "Verbose") continue;
+        throw DeckError(path, "unknown entry: expected a condition list or a '... Node Set' definition");
+      }
+      Teuchos::ParameterList& c = bcs.sublist(name);
+      const std::string type = get_string(c, "Type", path);
+      scene_->conditions.push_back(
+          make_plugin<BoundaryCondition>("boundary condition type", type, c, path, join_path(path, "Type")));
+      const std::string ns = get_string(c, "Node Set", path), blk = get_string(c, "Block", path);
+      if (ns.empty() == blk.empty())
+        throw DeckError(path, "give exactly one of 'Node Set' and 'Block'");
+    }
+  }
+}
+
+void Simulation::build_solvers_and_outputs() {
+  Teuchos::ParameterList& p = *deck_.params;
+  double previous_final = -INFINITY;
+  for (auto it = p.begin(); it != p.end(); ++it) {
+    const std::string name = p.name(it);
+    if (!starts_with(name, "Solver")) continue;
+    if (!p.isSublist(name)) throw DeckError(name, "expected a solver parameter list");
+    Teuchos::ParameterList& s = p.sublist(name);
+    solver_list_spec().check(s, name);
+    SolverList sl;
+    sl.path = name;
+    sl.initial_time = get_double(s, "Initial Time", name);
+    sl.final_time = get_double(s, "Final Time", name);
+    if (!(sl.final_time > sl.initial_time))
+      throw DeckError(join_path(name, "Final Time"), "value " + std::to_string(sl.final_time) +
+                                                         " must be greater than Initial Time " +
+                                                         std::to_string(sl.initial_time));
+    if (sl.initial_time < previous_final)
+      throw DeckError(join_path(name, "Initial Time"), "solver lists must follow each other in time");
+    previous_final = sl.final_time;
+    std::string integrator;
+    for (auto jt = s.begin(); jt != s.end(); ++jt)
+      if (s.isSublist(s.name(jt))) {
+        if (!integrator.empty()) throw DeckError(name, "one integrator per solver list (found '" + integrator +
+                                                           "' and '" + s.name(jt) + "')");
+        integrator = s.name(jt);
+      }
+    if (integrator.empty()) throw DeckError(name, "no integrator sublist (e.g. 'Verlet')");
+    const std::string ipath = join_path(name, integrator);
+    if (!Registry<Solver>::instance().find(integrator)) throw NotSupported(ipath, "(list)", "not supported yet");
+    sl.solver = make_plugin<Solver>("solver", integrator, s.sublist(integrator), ipath, ipath);
+    solvers_.push_back(std::move(sl));
+  }
+  if (solvers_.empty()) throw DeckError("Solver", "missing required Solver list");
+
+  std::set<std::string> files;
+  for (auto it = p.begin(); it != p.end(); ++it) {
+    const std::string name = p.name(it);
+    if (!starts_with(name, "Output")) continue;
+    if (!p.isSublist(name)) throw DeckError(name, "expected an output parameter list");
+    Teuchos::ParameterList& o = p.sublist(name);
+    output_list_spec().check(o, name);
+    if (get_int(o, "Initial Output Step", name) != 0)
+      throw NotSupported(join_path(name, "Initial Output Step"), std::to_string(get_int(o, "Initial Output Step", name)));
+    OutputList ol;
+    ol.file = get_string(o, "Output Filename", name) + ".e";
+    if (!options_.output_dir.empty() && ol.file[0] != '/') ol.file = options_.output_dir + "/" + ol.file;
+    if (!files.insert(ol.file).second)
+      throw DeckError(join_path(name, "Output Filename"), "two output lists write the same file '" + ol.file + "'");
+    ol.frequency = get_int(o, "Output Frequency", name);
+    Teuchos::ParameterList& vars = o.sublist("Output Variables");
+    const auto names = OutputCatalogue::instance().names();
+    for (auto jt = vars.begin(); jt != vars.end(); ++jt) {
+      const std::string v = vars.name(jt);
+      const std::string vpath = join_path(join_path(name, "Output Variables"), v);
+      const OutputVariable* ov = OutputCatalogue::instance().find(v);
+      if (!ov) throw DeckError(vpath, "unknown output variable" + did_you_mean_hint(v, names));
+      if (get_bool(vars, v, join_path(name, "Output Variables"))) ol.variables.push_back(ov);
+    }
+    output_lists_.push_back(std::move(ol));
+  }
+}
+
+void Simulation::build_scene() {
+  Scene& s = *scene_;
+  s.comm = comm_;
+  MPI_Comm_rank(comm_, &s.rank);
+  MPI_Comm_size(comm_, &s.num_ranks);
+  Teuchos::ParameterList& p = *deck_.params;
+  Teuchos::ParameterList& disc = p.sublist("Discretization");
+  s.cloud = discretization_->load(deck_);
+  PointCloud& cloud = s.cloud;
+
+  // Blocks of the deck against the mesh.
+  Teuchos::ParameterList& blocks = p.sublist("Blocks");
+  const size_t nb = cloud.block_names.size();
+  std::vector<Material*> material_of(nb, nullptr);
+  std::vector<DamageModel*> damage_of(nb, nullptr);
+  std::vector<const Expression*> horizon_of(nb, nullptr);
+  std::vector<std::unique_ptr<Expression>> horizons;
+  for (auto it = blocks.begin(); it != blocks.end(); ++it) {
+    const std::string name = blocks.name(it);
+    const std::string path = join_path("Blocks", name);
+    Teuchos::ParameterList& b = blocks.sublist(name);
+    horizons.push_back(std::make_unique<Expression>(get_string(b, "Horizon", path), std::vector<std::string>{"x", "y", "z"},
+                                                    join_path(path, "Horizon")));
+    for (const auto& bn : split_words(get_string(b, "Block Names", path))) {
+      const int index = cloud.block_index(bn);
+      if (index < 0)
+        throw DeckError(join_path(path, "Block Names"), "the mesh has no block '" + bn + "'" +
+                                                            did_you_mean_hint(bn, cloud.block_names));
+      if (material_of[index]) throw DeckError(join_path(path, "Block Names"), "block '" + bn + "' is assigned twice");
+      material_of[index] = material_by_name_[get_string(b, "Material", path)];
+      const std::string dm = get_string(b, "Damage Model", path);
+      damage_of[index] = dm.empty() ? nullptr : damage_by_name_[dm];
+      horizon_of[index] = horizons.back().get();
+    }
+  }
+  for (size_t b = 0; b < nb; ++b)
+    if (!material_of[b])
+      throw DeckError("Blocks", "mesh block '" + cloud.block_names[b] + "' has no entry in Blocks (every point needs a material)");
+
+  // Horizon of every point (every rank evaluates all: the neighbor search needs them).
+  std::vector<double> horizon(cloud.size());
+  for (size_t i = 0; i < cloud.size(); ++i) {
+    const double h = (*horizon_of[cloud.block[i]])(cloud.x[3 * i], cloud.x[3 * i + 1], cloud.x[3 * i + 2], 0.0);
+    if (!(h > 0))
+      throw DeckError("Blocks", "horizon " + std::to_string(h) + " at point " + std::to_string(cloud.id[i]) +
+                                    " of block '" + cloud.block_names[cloud.block[i]] + "' must be > 0");
+    horizon[i] = h;
+  }
+
+  // Node sets: mesh node sets, and "... Node Set" definitions in Boundary Conditions.
+  std::map<std::string, std::vector<long long>> node_sets;  // by tidy name
+  for (const auto& kv : cloud.node_sets) node_sets[tidy(kv.first)] = kv.second;
+  std::unordered_map<long long, long long> index_of_id;
+  for (size_t i = 0; i < cloud.size(); ++i) index_of_id[cloud.id[i]] = static_cast<long long>(i);
+  Teuchos::ParameterList* bcs = p.isSublist("Boundary Conditions") ? &p.sublist("Boundary Conditions") : nullptr;
+  if (bcs) {
+    for (auto it = bcs->begin(); it != bcs->end(); ++it) {
+      const std::string name = bcs->name(it);
+      if (bcs->isSublist(name) || name == "Verbose") continue;
+      const std::string path = join_path("Boundary Conditions", name);
+      std::string text = get_string(*bcs, name, "Boundary Conditions");
+      // An id list, or the name of a file holding one.
+      std::vector<std::string> words = split_words(text);
+      bool numeric = !words.empty() && std::all_of(words.begin(), words.end(), [](const std::string& w) {
+        return std::all_of(w.begin(), w.end(), [](unsigned char c) { return std::isdigit(c); });
+      });
+      if (!numeric) {
+        std::ifstream in(deck_.resolve(text));
+        if (!in) throw DeckError(path, "'" + text + "' is neither a list of point ids nor a readable file");
+        words.clear();
+        std::string w;
+        while (in >> w) words.push_back(w);
+      }
+      std::vector<long long> set;
+      for (const auto& w : words) {
+        long long id = 0;
+        try {
+          id = std::stoll(w);
+        } catch (...) {
+          throw DeckError(path, "'" + w + "' is not a point id");
+        }
+        auto found = index_of_id.find(id);
+        if (found == index_of_id.end())
+          throw DeckError(path, "point id " + w + " is not in the discretization (ids are 1.." +
+                                    std::to_string(cloud.size()) + ")");
+        set.push_back(found->second);
+      }
+      node_sets[tidy(name)] = set;
+    }
+  }
+
+  // Partition, neighbors, local numbering.
+  auto filters_list = disc.isSublist("Bond Filters")
+                          ? make_bond_filters(disc.sublist("Bond Filters"), "Discretization/Bond Filters")
+                          : std::vector<std::unique_ptr<BondFilter>>{};
+  const std::vector<int> owner = partition_points(cloud, comm_);
+  NeighborRules rules;
+  rules.horizon = &horizon;
+  rules.filters = &filters_list;
+  rules.omit_bonds_between_blocks = get_string(disc, "Omit Bonds Between Blocks", "Discretization") == "All";
+  rules.spherical_on_lattice =
+      disc.isParameter("NeighborhoodType") && get_string(disc, "NeighborhoodType", "Discretization") == "Spherical";
+  s.dec = decompose(cloud, owner, s.rank, rules);
+  s.local_ids.resize(s.dec.num_local);
+  for (int i = 0; i < s.dec.num_local; ++i) s.local_ids[i] = cloud.id[s.dec.cloud_index[i]];
+  long long mine = static_cast<long long>(s.dec.bonds.num_bonds());
+  MPI_Allreduce(&mine, &s.global_bonds, 1, MPI_LONG_LONG, MPI_SUM, comm_);
+
+  for (size_t b = 0; b < nb; ++b) {
+    SceneBlock sb;
+    sb.name = cloud.block_names[b];
+    sb.begin = s.dec.block_begin[b];
+    sb.end = s.dec.block_begin[b + 1];
+    sb.material = material_of[b];
+    sb.damage = damage_of[b];
+    s.has_damage = s.has_damage || sb.damage;
+    s.blocks.push_back(sb);
+  }
+
+  // Fields: the core's, then each model's, then what the outputs ask for.
+  FieldStore& f = s.fields;
+  for (const auto* name : {&field::coordinates, &field::volume, &field::current_position, &field::force_density})
+    f.declare({*name, (*name == field::volume) ? 1 : 3});
+  for (const auto* name : {&field::displacement, &field::velocity, &field::acceleration}) f.declare({*name, 3});
+  f.declare({field::horizon, 1});
+  f.declare({field::density, 1});
+  for (const auto& b : s.blocks) {
+    b.material->declare_fields(f);
+    if (b.damage) b.damage->declare_fields(f);
+  }
+  for (auto& c : s.conditions) s.has_body_force = s.has_body_force || c->needs_body_force();
+  if (s.has_body_force) f.declare({field::body_force, 3});
+  for (const auto& ol : output_lists_)
+    for (const auto* v : ol.variables) {
+      for (const auto& d : v->declares) {
+        bool provided = false;
+        for (const auto& b : s.blocks)
+          for (const auto& o : b.material->optional_outputs()) provided = provided || o.name == d.name;
+        if (!provided && !f.has(d.name))
+          throw DeckError("Output Variables/" + v->name, "no material of this deck computes " + d.name);
+        f.declare(d);
+      }
+      for (const auto& r : v->requires_fields)
+        if (!f.has(r)) throw DeckError("Output Variables/" + v->name, "no model of this deck computes " + v->name);
+    }
+  f.allocate(s.dec.num_local);
+  f.allocate_bonds(s.dec.bonds.num_bonds());
+
+  double* x = f.get(field::coordinates);
+  double* vol = f.get(field::volume);
+  double* h = f.get(field::horizon);
+  double* rho = f.get(field::density);
+  for (int i = 0; i < s.dec.num_local; ++i) {
+    const long long c = s.dec.cloud_index[i];
+    for (int d = 0; d < 3; ++d) x[3 * i + d] = cloud.x[3 * c + d];
+    vol[i] = cloud.volume[c];
+    h[i] = horizon[c];
+  }
+  for (const auto& b : s.blocks)
+    for (int i = b.begin; i < b.end; ++i) rho[i] = b.material->density();
+
+  // Conditions onto owned points.
+  std::vector<int> local_of_cloud(cloud.size(), -1);
+  for (int i = 0; i < s.dec.num_owned; ++i) local_of_cloud[s.dec.cloud_index[i]] = i;
+  if (bcs) {
+    size_t k = 0;
+    std::vector<std::string> set_names;
+    for (const auto& kv : node_sets) set_names.push_back(kv.first);
+    for (auto it = bcs->begin(); it != bcs->end(); ++it) {
+      const std::string name = bcs->name(it);
+      if (!bcs->isSublist(name)) continue;
+      const std::string path = join_path("Boundary Conditions", name);
+      Teuchos::ParameterList& c = bcs->sublist(name);
+      std::vector<int> points;
+      const std::string ns = get_string(c, "Node Set", path), blk = get_string(c, "Block", path);
+      if (!ns.empty()) {
+        auto found = node_sets.find(tidy(ns));
+        if (found == node_sets.end())
+          throw DeckError(join_path(path, "Node Set"), "no node set named '" + ns + "' in the mesh or the deck" +
+                                                           did_you_mean_hint(tidy(ns), set_names));
+        for (long long ci : found->second)
+          if (local_of_cloud[ci] >= 0) points.push_back(local_of_cloud[ci]);
+      } else {
+        const int index = cloud.block_index(blk);
+        if (index < 0)
+          throw DeckError(join_path(path, "Block"), "the mesh has no block '" + blk + "'" +
+                                                        did_you_mean_hint(blk, cloud.block_names));
+        for (int i = s.blocks[index].begin; i < s.blocks[index].end; ++i) points.push_back(i);
+      }
+      std::sort(points.begin(), points.end());
+      s.conditions[k++]->bind(std::move(points));
+    }
+  }
+
+  s.halo = std::make_unique<Halo>(comm_, [&] {
+    std::vector<long long> gids(s.dec.cloud_index.begin(), s.dec.cloud_index.end());
+    return gids;
+  }(), s.dec.num_owned);
+  s.initialize_models();
+}
+
+void Simulation::setup() {
+  check_top_level();
+  build_models();
+  build_solvers_and_outputs();
+  build_scene();
+  if (options_.check_only) return;
+  for (const auto& ol : output_lists_) {
+    outputs_.push_back(std::make_unique<ExodusOutput>(ol.file, ol.frequency, ol.variables));
+    outputs_.back()->open(scene_->cloud, comm_);
+  }
+}
+
+void Simulation::run() {
+  RunControl rc;
+  rc.outputs = &outputs_;
+  rc.output_context.fields = &scene_->fields;
+  rc.output_context.dec = &scene_->dec;
+  rc.output_context.ids = scene_->local_ids.data();
+  rc.output_context.rank = scene_->rank;
+  rc.quiet = options_.quiet;
+  for (size_t k = 0; k < solvers_.size(); ++k) {
+    rc.initial_time = solvers_[k].initial_time;
+    rc.final_time = solvers_[k].final_time;
+    rc.first_solver = k == 0;
+    solvers_[k].solver->run(*scene_, rc);
+  }
+  for (auto& o : outputs_) o->close();
+  if (rank_ == 0 && !options_.quiet) {
+    const double updates = static_cast<double>(scene_->global_bonds) * (rc.steps_taken + 1);
+    std::fprintf(stderr,
+                 "kerf: %lld points, %lld bonds, %lld steps; internal force %.3f s (%.3g bond updates/s on %d rank%s)\n",
+                 static_cast<long long>(scene_->cloud.size()), scene_->global_bonds, rc.steps_taken, rc.force_seconds,
+                 rc.force_seconds > 0 ? updates / rc.force_seconds : 0.0, scene_->num_ranks,
+                 scene_->num_ranks > 1 ? "s" : "");
+    for (const auto& o : outputs_) std::fprintf(stderr, "kerf: wrote %s (%d records)\n", o->file().c_str(), o->records());
+  }
+}
+
+std::string component_catalogue() {
+  std::ostringstream os;
+  auto list = [&](const char* title, std::vector<std::string> names) {
+    os << title << ":";
+    for (const auto& n : names) os << " '" << n << "'";
+    os << "\n";
+  };
+  list("Discretization types", Registry<Discretization>::instance().names());
+  list("Materials", Registry<Material>::instance().names());
+  list("Damage models", Registry<DamageModel>::instance().names());
+  list("Boundary conditions", Registry<BoundaryCondition>::instance().names());
+  list("Solvers", Registry<Solver>::instance().names());
+  list("Output variables", OutputCatalogue::instance().names());
+  return os.str();
+}
+
+std::string component_reference(const std::string& name) {
+  if (auto* e = Registry<Discretization>::instance().find(name)) return e->spec().reference();
+  if (auto* e = Registry<Material>::instance().find(name)) return e->spec().reference();
+  if (auto* e = Registry<DamageModel>::instance().find(name)) return e->spec().reference();
+  if (auto* e = Registry<BoundaryCondition>::instance().find(name)) return e->spec().reference();
+  if (auto* e = Registry<Solver>::instance().find(name)) return e->spec().reference();
+  if (name == "Blocks" || name == "Block") return block_spec().reference();
+  if (name == "Solver") return solver_list_spec().reference();
+  if (name == "Output") return output_list_spec().reference();
+  if (auto* v = OutputCatalogue::instance().find(name)) return v->name + "\n  " + v->doc + "\n";
+  return "";
+}
+
+}  // namespace kerf

@@ -1,0 +1,50 @@
+#pragma once
+// One "Output" list of the deck: an Exodus II file in Peridigm's layout (one node and one SPHERE
+// element per point, one element block per deck block, nodal vectors as NameX/Y/Z, element and
+// global variables), written every `Output Frequency` steps. Parallel runs are gathered to rank 0
+// and written as one file. Each record is flushed as it is written, so a run that stops early
+// leaves a readable file holding every completed record.
+#include "discretization/point_cloud.hpp"
+#include "io/output_variables.hpp"
+
+#include <mpi.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace kerf {
+
+class ExodusOutput {
+ public:
+  ExodusOutput(std::string file, int frequency, std::vector<const OutputVariable*> variables);
+  ~ExodusOutput();
+  ExodusOutput(const ExodusOutput&) = delete;
+  ExodusOutput& operator=(const ExodusOutput&) = delete;
+
+  // Rank 0 creates the file and writes the mesh; collective.
+  void open(const PointCloud& cloud, MPI_Comm comm);
+  // Collective. Writes a record when `step` is a multiple of the frequency, or when forced.
+  void write(int step, double time, const OutputContext& ctx, bool force = false);
+  void close();
+
+  const std::string& file() const { return file_; }
+  int frequency() const { return frequency_; }
+  int records() const { return records_; }
+
+ private:
+  std::string file_;
+  int frequency_;
+  std::vector<const OutputVariable*> vars_;
+  MPI_Comm comm_ = MPI_COMM_NULL;
+  int rank_ = 0, size_ = 1;
+  int exo_ = -1;
+  int records_ = 0;
+  int last_step_ = -1;
+  std::map<long long, int> position_of_id_;  // rank 0: global id -> index in the file
+  std::vector<int> block_ids_, block_counts_;
+  size_t num_points_ = 0;
+  int num_nodal_ = 0, num_element_ = 0, num_global_ = 0;
+};
+
+}  // namespace kerf

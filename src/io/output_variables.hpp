@@ -1,0 +1,70 @@
+#pragma once
+// The catalogue of output variables a deck's "Output Variables" list may request, under
+// Peridigm's names. Each says which fields it needs (declared when requested, so nothing is
+// computed or stored for a variable nobody asked for) and how to fill its values on owned points.
+// A new output variable is one registration in a file of its own (KERF_REGISTER_OUTPUT).
+#include "core/field_store.hpp"
+#include "discretization/decomposition.hpp"
+
+#include <mpi.h>
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace kerf {
+
+struct OutputContext {
+  const FieldStore* fields = nullptr;
+  const Decomposition* dec = nullptr;
+  const long long* ids = nullptr;  // 1-based global ids of local points
+  int rank = 0;
+};
+
+struct OutputVariable {
+  enum class Kind { Nodal, Element, Global };
+  std::string name;
+  Kind kind = Kind::Element;
+  int components = 1;                 // 3: written as NameX, NameY, NameZ
+  std::vector<FieldSpec> declares;    // fields to declare when requested (produced by a model)
+  std::vector<std::string> requires_fields;  // fields that must exist (produced elsewhere)
+  std::string doc;
+  // Nodal/Element: fill components * num_owned values. Global: fill one value, this rank's part of
+  // a sum over ranks.
+  std::function<void(const OutputContext&, double* out)> compute;
+};
+
+class OutputCatalogue {
+ public:
+  static OutputCatalogue& instance() {
+    static OutputCatalogue c;
+    return c;
+  }
+  bool add(OutputVariable v) {
+    std::string n = v.name;
+    vars_[n] = std::move(v);
+    return true;
+  }
+  const OutputVariable* find(const std::string& name) const {
+    auto it = vars_.find(name);
+    return it == vars_.end() ? nullptr : &it->second;
+  }
+  std::vector<std::string> names() const {
+    std::vector<std::string> n;
+    for (const auto& kv : vars_) n.push_back(kv.first);
+    return n;
+  }
+
+ private:
+  std::map<std::string, OutputVariable> vars_;
+};
+
+}  // namespace kerf
+
+#define KERF_OUTPUT_CAT2(a, b) a##b
+#define KERF_OUTPUT_CAT(a, b) KERF_OUTPUT_CAT2(a, b)
+#define KERF_REGISTER_OUTPUT(...)                                                                   \
+  namespace {                                                                                       \
+  const bool KERF_OUTPUT_CAT(kerf_output_, __LINE__) = ::kerf::OutputCatalogue::instance().add(__VA_ARGS__); \
+  }

@@ -1,0 +1,68 @@
+#include "solvers/scene.hpp"
+
+#include <algorithm>
+
+namespace kerf {
+
+BlockContext Scene::context(const SceneBlock& b, double dt) {
+  BlockContext c;
+  c.begin = b.begin;
+  c.end = b.end;
+  c.offsets = dec.bonds.offsets.data();
+  c.neighbors = dec.bonds.neighbors.data();
+  c.num_owned = dec.num_owned;
+  c.num_local = dec.num_local;
+  c.fields = &fields;
+  c.omega = &omega;
+  c.dt = dt;
+  return c;
+}
+
+BCState Scene::bc_state() {
+  BCState s;
+  s.x = fields.get(field::coordinates);
+  s.u = fields.get(field::displacement);
+  s.v = fields.get(field::velocity);
+  s.a = fields.get(field::acceleration);
+  s.body_force = has_body_force ? fields.get(field::body_force) : nullptr;
+  return s;
+}
+
+void Scene::initialize_models() {
+  for (auto& b : blocks) b.material->initialize(context(b));
+}
+
+void Scene::set_current_position() {
+  const double* x = fields.get(field::coordinates);
+  const double* u = fields.get(field::displacement);
+  double* y = fields.get(field::current_position);
+  const int n = 3 * dec.num_owned;
+  for (int k = 0; k < n; ++k) y[k] = x[k] + u[k];
+}
+
+void Scene::evaluate_internal_force(double dt) {
+  if (halo) halo->import(fields.get(field::current_position), 3);
+  if (has_damage)
+    for (auto& b : blocks)
+      if (b.damage) b.damage->update_bond_damage(context(b, dt));
+  double* f = fields.get(field::force_density);
+  std::fill(f, f + 3 * static_cast<size_t>(dec.num_local), 0.0);
+  for (auto& b : blocks) b.material->compute_force(context(b, dt));
+  if (halo) halo->sum_into_owners(f, 3);
+}
+
+void Scene::compute_acceleration(double t) {
+  const double* f = fields.get(field::force_density);
+  const double* rho = fields.get(field::density);
+  double* a = fields.get(field::acceleration);
+  BCState s = bc_state();
+  if (has_body_force) {
+    std::fill(s.body_force, s.body_force + 3 * static_cast<size_t>(dec.num_owned), 0.0);
+    for (auto& c : conditions) c->apply_body_force(s, t);
+  }
+  for (int i = 0; i < dec.num_owned; ++i)
+    for (int d = 0; d < 3; ++d)
+      a[3 * i + d] = (f[3 * i + d] + (has_body_force ? s.body_force[3 * i + d] : 0.0)) / rho[i];
+}
+
+}  // namespace kerf

@@ -1,0 +1,63 @@
+#pragma once
+// The assembled problem a solver advances: this rank's points and bonds, the field store, the
+// blocks with their material and damage models, the boundary conditions, and the halo.
+// Built by the app (src/app/simulation.cpp); solvers see models only through their interfaces.
+#include "bc/boundary_condition.hpp"
+#include "core/field_store.hpp"
+#include "core/halo.hpp"
+#include "core/influence_function.hpp"
+#include "damage/damage_model.hpp"
+#include "discretization/decomposition.hpp"
+#include "discretization/point_cloud.hpp"
+#include "materials/material.hpp"
+
+#include <mpi.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace kerf {
+
+struct SceneBlock {
+  std::string name;          // "block_1"
+  int begin = 0, end = 0;    // owned local points
+  Material* material = nullptr;
+  DamageModel* damage = nullptr;  // may be null
+};
+
+class Scene {
+ public:
+  MPI_Comm comm = MPI_COMM_WORLD;
+  int rank = 0, num_ranks = 1;
+  PointCloud cloud;              // the whole body (every rank holds it)
+  Decomposition dec;             // this rank's share
+  std::vector<long long> local_ids;  // 1-based global ids of the local points
+  FieldStore fields;
+  std::unique_ptr<Halo> halo;
+  InfluenceFunction omega;
+  std::vector<SceneBlock> blocks;
+  std::vector<std::unique_ptr<Material>> materials;
+  std::vector<std::unique_ptr<DamageModel>> damage_models;
+  std::vector<std::unique_ptr<BoundaryCondition>> conditions;
+  bool has_damage = false;
+  bool has_body_force = false;
+  long long global_bonds = 0;    // directed bonds over all ranks
+
+  BlockContext context(const SceneBlock& b, double dt = 0.0);
+  BCState bc_state();
+
+  // Once after allocation: reference fields, weighted volumes etc.
+  void initialize_models();
+  // y = x + u on owned points.
+  void set_current_position();
+  // Imports y (owned, set by the solver) to ghosts, updates damage, then computes the internal
+  // force density on owned points (ghost contributions summed in).
+  void evaluate_internal_force(double dt);
+  // a = (f + b) / rho on owned points, with body forces at time t.
+  void compute_acceleration(double t);
+  // Number of directed bond evaluations one force evaluation performs on this rank.
+  size_t local_bonds() const { return dec.bonds.num_bonds(); }
+};
+
+}  // namespace kerf

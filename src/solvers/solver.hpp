@@ -1,0 +1,40 @@
+#pragma once
+// Solver plugins, chosen by the name of the sublist inside a deck's Solver list ("Verlet", ...).
+// Register with KERF_REGISTER(Solver, "Verlet", Class).
+#include "core/registry.hpp"
+#include "io/exodus_output.hpp"
+#include "solvers/scene.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace kerf {
+
+// What a solver reports and writes to as it runs.
+struct RunControl {
+  std::vector<std::unique_ptr<ExodusOutput>>* outputs = nullptr;
+  OutputContext output_context;
+  bool quiet = false;
+  int first_step = 0;          // steps already taken by earlier solver lists
+  double initial_time = 0, final_time = 0;
+  bool first_solver = true;    // apply initial conditions and write the initial record
+  // Filled by the solver:
+  long long steps_taken = 0;
+  double force_seconds = 0;    // wall time in internal-force evaluation
+
+  void write_outputs(int step, double time, bool force = false) {
+    for (auto& o : *outputs) o->write(step, time, output_context, force);
+  }
+};
+
+class Solver {
+ public:
+  virtual ~Solver() = default;
+  virtual void run(Scene& scene, RunControl& control) = 0;
+};
+
+// The Silling-Askari stable time step of the scene (minimum over all ranks):
+// dt_i = sqrt(2 rho_i / sum_j V_j C_i / |xi_ij|), C_i = 18 K_i / (pi delta_i^4).
+double stable_time_step(Scene& scene);
+
+}  // namespace kerf

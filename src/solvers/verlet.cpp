@@ -1,0 +1,114 @@
+// `Verlet`: explicit central-difference (velocity Verlet) integration, Peridigm's step counting.
+#include "core/errors.hpp"
+#include "io/progress.hpp"
+#include "solvers/solver.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace kerf {
+
+namespace {
+
+class Verlet : public Solver {
+ public:
+  static ComponentSpec spec() {
+    return ComponentSpec("Verlet", "explicit velocity-Verlet time integration")
+        .optional_double("Fixed dt", 0.0, "s", "time step; when absent, the Silling-Askari stable estimate", 0.0)
+        .optional_double("Safety Factor", 1.0, "", "multiplies the time step (fixed or estimated), as in Peridigm", 0.0,
+                         true)
+        .optional_double("Numerical Damping", 0.0, "", "not supported when non-zero", 0.0)
+        .optional_int("Output Frequency", 0, "accepted for Peridigm decks (the Output list's frequency is used)");
+  }
+  Verlet(const Teuchos::ParameterList& p, const std::string& path)
+      : fixed_dt_(get_double(p, "Fixed dt", path)), safety_(get_double(p, "Safety Factor", path)), path_(path) {
+    if (get_double(p, "Numerical Damping", path) != 0.0)
+      throw NotSupported(join_path(path, "Numerical Damping"), std::to_string(get_double(p, "Numerical Damping", path)));
+  }
+
+  void run(Scene& s, RunControl& rc) override {
+    const double stable = stable_time_step(s);
+    const double dt = (fixed_dt_ > 0 ? fixed_dt_ : stable) * safety_;
+    const double t0 = rc.initial_time;
+    // Peridigm: nsteps = floor((final - initial) / dt).
+    const long long nsteps = static_cast<long long>(std::floor((rc.final_time - t0) / dt));
+    const int n3 = 3 * s.dec.num_owned;
+    double* u = s.fields.get(field::displacement);
+    double* v = s.fields.get(field::velocity);
+    double* a = s.fields.get(field::acceleration);
+    double* y = s.fields.get(field::current_position);
+    const double* x = s.fields.get(field::coordinates);
+    BCState bc = s.bc_state();
+    const double half_dt = 0.5 * dt;
+
+    auto force_timed = [&](double t) {
+      auto start = std::chrono::steady_clock::now();
+      s.evaluate_internal_force(dt);
+      rc.force_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      s.compute_acceleration(t);
+    };
+
+    if (rc.first_solver) {
+      for (auto& c : s.conditions) c->apply_initial(bc, t0);
+      s.set_current_position();
+      force_timed(t0);
+      rc.write_outputs(rc.first_step, t0, true);
+    }
+    Progress progress(rc.quiet || s.rank != 0, nsteps, static_cast<double>(s.global_bonds));
+    if (s.rank == 0 && !rc.quiet)
+      progress.note("Verlet: dt = " + fmt(dt) + " s (stable estimate " + fmt(stable) + " s), " +
+                    std::to_string(nsteps) + " steps");
+    for (long long step = 1; step <= nsteps; ++step) {
+      const double t_old = t0 + (step - 1) * dt, t_new = t0 + step * dt;
+      for (int k = 0; k < n3; ++k) v[k] += half_dt * a[k];
+      for (auto& c : s.conditions) c->set_velocity(bc, t_old, t_new);
+      // y = (x + u^n) + dt v^{n+1/2}, then u^{n+1} = u^n + dt v^{n+1/2}: Peridigm's order of
+      // operations, so results agree to the last bit where the arithmetic is the same.
+      for (int k = 0; k < n3; ++k) y[k] = x[k] + u[k] + dt * v[k];
+      for (int k = 0; k < n3; ++k) u[k] += dt * v[k];
+      force_timed(t_new);
+      for (int k = 0; k < n3; ++k) v[k] += half_dt * a[k];
+      s.fields.advance_state();
+      const int global_step = rc.first_step + static_cast<int>(step);
+      if (step % 64 == 0 || step == nsteps) check_finite(s, step, t_new, dt, stable);
+      rc.write_outputs(global_step, t_new);
+      progress.update(step, t_new);
+    }
+    rc.steps_taken += nsteps;
+    rc.first_step += static_cast<int>(nsteps);
+    progress.finish();
+  }
+
+ private:
+  static std::string fmt(double v) {
+    std::ostringstream os;
+    os.precision(6);
+    os << v;
+    return os.str();
+  }
+
+  // A blown-up solution stops the run with what was written kept, never NaN output.
+  void check_finite(Scene& s, long long step, double t, double dt, double stable) {
+    const double* u = s.fields.get(field::displacement);
+    int bad = 0;
+    for (int k = 0; k < 3 * s.dec.num_owned && !bad; ++k) bad = !std::isfinite(u[k]);
+    int any = 0;
+    MPI_Allreduce(&bad, &any, 1, MPI_INT, MPI_MAX, s.comm);
+    if (!any) return;
+    std::string cause = dt > stable ? "the time step " + fmt(dt) + " s exceeds the stable estimate " + fmt(stable) +
+                                          " s: lower 'Fixed dt' or 'Safety Factor' in " + path_
+                                    : "loads or boundary conditions too strong for the material, or a material instability";
+    throw RunError("solution blew up (non-finite displacement) by step " + std::to_string(step) + ", time " + fmt(t) +
+                   " s; likely cause: " + cause + ". Output up to the last written record is kept.");
+  }
+
+  double fixed_dt_, safety_;
+  std::string path_;
+};
+
+}  // namespace
+
+KERF_REGISTER(Solver, "Verlet", Verlet)
+
+}  // namespace kerf

@@ -1,0 +1,7 @@
+find_package(GTest QUIET)
+kerf_require("GoogleTest" "libgtest-dev" GTest_FOUND)
+file(GLOB KERF_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(kerf_unit_tests ${KERF_UNIT_TESTS})
+target_link_libraries(kerf_unit_tests PRIVATE kerf_lib GTest::gtest GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(kerf_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
