@@ -4,7 +4,10 @@
 #include "core/expression.hpp"
 #include "discretization/bond_filters.hpp"
 
+#include <sys/resource.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cctype>
 #include <fstream>
 #include <set>
@@ -355,6 +358,7 @@ void Simulation::build_scene() {
   auto filters_list = disc.isSublist("Bond Filters")
                           ? make_bond_filters(disc.sublist("Bond Filters"), "Discretization/Bond Filters")
                           : std::vector<std::unique_ptr<BondFilter>>{};
+  const auto search_start = std::chrono::steady_clock::now();
   const std::vector<int> owner = partition_points(cloud, comm_);
   NeighborRules rules;
   rules.horizon = &horizon;
@@ -363,6 +367,7 @@ void Simulation::build_scene() {
   rules.spherical_on_lattice =
       disc.isParameter("NeighborhoodType") && get_string(disc, "NeighborhoodType", "Discretization") == "Spherical";
   s.dec = decompose(cloud, owner, s.rank, rules);
+  neighbor_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - search_start).count();
   s.local_ids.resize(s.dec.num_local);
   for (int i = 0; i < s.dec.num_local; ++i) s.local_ids[i] = cloud.id[s.dec.cloud_index[i]];
   long long mine = static_cast<long long>(s.dec.bonds.num_bonds());
@@ -462,10 +467,12 @@ void Simulation::build_scene() {
 }
 
 void Simulation::setup() {
+  const auto start = std::chrono::steady_clock::now();
   check_top_level();
   build_models();
   build_solvers_and_outputs();
   build_scene();
+  setup_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (options_.check_only) return;
   for (const auto& ol : output_lists_) {
     outputs_.push_back(std::make_unique<ExodusOutput>(ol.file, ol.frequency, ol.variables));
@@ -474,6 +481,7 @@ void Simulation::setup() {
 }
 
 void Simulation::run() {
+  const auto start = std::chrono::steady_clock::now();
   RunControl rc;
   rc.outputs = &outputs_;
   rc.output_context.fields = &scene_->fields;
@@ -488,13 +496,32 @@ void Simulation::run() {
     solvers_[k].solver->run(*scene_, rc);
   }
   for (auto& o : outputs_) o->close();
+  const double run_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  // The timing summary: figures a user (and bench/) can compare between runs.
+  double force_max = 0;
+  MPI_Reduce(&rc.force_seconds, &force_max, 1, MPI_DOUBLE, MPI_MAX, 0, comm_);
+  struct rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  long rss_kb = usage.ru_maxrss, rss_total_kb = 0;
+  MPI_Reduce(&rss_kb, &rss_total_kb, 1, MPI_LONG, MPI_SUM, 0, comm_);
+  // Bond storage: neighbor ids plus every per-bond field (offsets are per point).
+  double bond_bytes = static_cast<double>(scene_->dec.bonds.num_bonds()) *
+                      (sizeof(int) + sizeof(float) * scene_->fields.num_bond_fields());
+  double bond_bytes_total = 0;
+  MPI_Reduce(&bond_bytes, &bond_bytes_total, 1, MPI_DOUBLE, MPI_SUM, 0, comm_);
   if (rank_ == 0 && !options_.quiet) {
     const double updates = static_cast<double>(scene_->global_bonds) * (rc.steps_taken + 1);
+    const double bonds = static_cast<double>(std::max<long long>(1, scene_->global_bonds));
     std::fprintf(stderr,
-                 "kerf: %lld points, %lld bonds, %lld steps; internal force %.3f s (%.3g bond updates/s on %d rank%s)\n",
-                 static_cast<long long>(scene_->cloud.size()), scene_->global_bonds, rc.steps_taken, rc.force_seconds,
-                 rc.force_seconds > 0 ? updates / rc.force_seconds : 0.0, scene_->num_ranks,
-                 scene_->num_ranks > 1 ? "s" : "");
+                 "kerf: %lld points, %lld bonds (%.1f per point), %lld steps on %d rank%s\n"
+                 "kerf: setup %.3f s (partition + neighbor search %.3f s), time stepping %.3f s, internal force %.3f s\n"
+                 "kerf: %.4g bond updates/s (%.4g per rank), %.1f bytes per bond, peak RSS %.1f MB\n",
+                 static_cast<long long>(scene_->cloud.size()), scene_->global_bonds,
+                 bonds / std::max<size_t>(1, scene_->cloud.size()), rc.steps_taken, scene_->num_ranks,
+                 scene_->num_ranks > 1 ? "s" : "", setup_seconds_, neighbor_seconds_, run_seconds, force_max,
+                 force_max > 0 ? updates / force_max : 0.0, force_max > 0 ? updates / force_max / scene_->num_ranks : 0.0,
+                 bond_bytes_total / bonds, rss_total_kb / 1024.0);
     for (const auto& o : outputs_) std::fprintf(stderr, "kerf: wrote %s (%d records)\n", o->file().c_str(), o->records());
   }
 }

@@ -58,6 +58,7 @@ class Simulation {
   std::vector<SolverList> solvers_;
   std::vector<OutputList> output_lists_;
   std::vector<std::unique_ptr<ExodusOutput>> outputs_;
+  double setup_seconds_ = 0, neighbor_seconds_ = 0;
 };
 
 // Lists every registered component (for `kerf --help`).

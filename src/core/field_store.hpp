@@ -38,6 +38,7 @@ class FieldStore {
   // Per-bond arrays (aligned with the neighbor list). Float: values in [0,1] or small histories.
   void declare_bond_field(const std::string& name);
   bool has_bond_field(const std::string& name) const { return bond_fields_.count(name) != 0; }
+  size_t num_bond_fields() const { return bond_fields_.size(); }
   void allocate_bonds(size_t num_bonds);
   float* bond(const std::string& name);
   const float* bond(const std::string& name) const;
