@@ -1,15 +1,18 @@
-// Peridigm's built-in generator (PdQuickGrid): a tensor-product box of cells, one point at the
+// Peridigm's built-in generators (PdQuickGrid): a tensor-product box of cells, one point at the
 // centre of each cell with the cell's volume; x varies fastest, then y, then z; ids from 1.
 // Coordinates are accumulated cell by cell (x0 + h/2, then + h) as Peridigm's QuickGrid does, so
 // that positions agree with its to the last bit.
 #include "core/errors.hpp"
 #include "discretization/discretization.hpp"
 
+#include <cmath>
+
 namespace kerf {
 
 namespace {
 
 const char* kBox = "TensorProduct3DMeshGenerator";
+const char* kCylinder = "TensorProductCylinderMeshGenerator";
 
 class PdQuickGrid : public Discretization {
  public:
@@ -17,11 +20,23 @@ class PdQuickGrid : public Discretization {
     ComponentSpec s("PdQuickGrid", "Peridigm's built-in tensor-product grid generator");
     add_common_discretization_params(s)
         .sublist(kBox, "a box of Nx x Ny x Nz cells, one point at each cell centre")
+        .sublist(kCylinder, "a ring (hollow cylinder) of cells along z, one point at each cell centre")
         .optional_string("NeighborhoodType", "Box",
                          "'Box' (Peridigm's default on grids: every cell within the horizon's cell count on each "
                          "axis) or 'Spherical' (|xi| < horizon)",
                          {"Box", "Spherical"});
     return s;
+  }
+  static ComponentSpec cylinder_spec() {
+    return ComponentSpec(kCylinder, "hollow cylinder along z")
+        .optional_string("Type", "PdQuickGrid", "generator type")
+        .required_double("Inner Radius", "m", "inner radius", 0.0)
+        .required_double("Outer Radius", "m", "outer radius", 0.0, true)
+        .required_double("Cylinder Length", "m", "length along z", 0.0, true)
+        .required_int("Number Points Radius", "cells across the wall", 1)
+        .optional_double("Ring Center x", 0.0, "m", "x of the axis")
+        .optional_double("Ring Center y", 0.0, "m", "y of the axis")
+        .optional_double("Z Origin", 0.0, "m", "lowest z");
   }
   static ComponentSpec box_spec() {
     return ComponentSpec(kBox, "tensor-product box")
@@ -38,14 +53,48 @@ class PdQuickGrid : public Discretization {
   }
 
   PdQuickGrid(const Teuchos::ParameterList& params, const std::string& path) : path_(path) {
-    if (!params.isSublist(kBox))
-      throw NotSupported(join_path(path, "(generator)"), "missing " + std::string(kBox),
-                         "Kerf's PdQuickGrid generates " + std::string(kBox) + " boxes");
-    box_ = params.sublist(kBox);
-    box_spec().check(box_, join_path(path, kBox));
+    if (params.isSublist(kBox) == params.isSublist(kCylinder))
+      throw DeckError(path, std::string("give exactly one generator list: ") + kBox + " or " + kCylinder);
+    cylinder_ = params.isSublist(kCylinder);
+    generator_ = params.sublist(cylinder_ ? kCylinder : kBox);
+    (cylinder_ ? cylinder_spec() : box_spec()).check(generator_, join_path(path, cylinder_ ? kCylinder : kBox));
   }
 
-  PointCloud load(const Deck&) const override {
+  PointCloud load(const Deck&) const override { return cylinder_ ? cylinder() : box(); }
+
+ private:
+  // Cells of equal radial and (near-)equal arc and axial size dr at the mean radius, as Peridigm's
+  // cylinder generator: numRays = int(2 pi / (dr / R_mean)) + 1 rays, int(L / dr) + 1 layers.
+  // Volume r dr dtheta dz; ids radius fastest, then angle, then z. Unlike Peridigm's, the points
+  // are placed around the given ring centre.
+  PointCloud cylinder() const {
+    const std::string p = join_path(path_, kCylinder);
+    const double ri = get_double(generator_, "Inner Radius", p), ro = get_double(generator_, "Outer Radius", p);
+    if (!(ro > ri)) throw DeckError(join_path(p, "Outer Radius"), "must be greater than Inner Radius");
+    const double length = get_double(generator_, "Cylinder Length", p);
+    const long long nr = get_int(generator_, "Number Points Radius", p);
+    const double cx = get_double(generator_, "Ring Center x", p), cy = get_double(generator_, "Ring Center y", p);
+    const double z0 = get_double(generator_, "Z Origin", p);
+    const double dr = (ro - ri) / nr, r_mean = 0.5 * (ri + ro);
+    const long long rays = static_cast<long long>(2.0 * M_PI / (dr / r_mean)) + 1;
+    const long long layers = static_cast<long long>(length / dr) + 1;
+    const double dtheta = 2.0 * M_PI / rays, dz = length / layers;
+    PointCloud c;
+    c.block_names = {"block_1"};
+    for (long long k = 0; k < layers; ++k)
+      for (long long j = 0; j < rays; ++j)
+        for (long long i = 0; i < nr; ++i) {
+          const double r = ri + (i + 0.5) * dr, theta = (j + 0.5) * dtheta;
+          c.x.insert(c.x.end(), {cx + r * std::cos(theta), cy + r * std::sin(theta), z0 + (k + 0.5) * dz});
+          c.volume.push_back(r * dr * dtheta * dz);
+          c.block.push_back(0);
+          c.id.push_back(static_cast<long long>(c.volume.size()));
+        }
+    return c;
+  }
+
+  PointCloud box() const {
+    const auto& box_ = generator_;
     const std::string p = join_path(path_, kBox);
     double origin[3] = {get_double(box_, "X Origin", p), get_double(box_, "Y Origin", p), get_double(box_, "Z Origin", p)};
     double length[3] = {get_double(box_, "X Length", p), get_double(box_, "Y Length", p), get_double(box_, "Z Length", p)};
@@ -73,9 +122,9 @@ class PdQuickGrid : public Discretization {
     return c;
   }
 
- private:
   std::string path_;
-  Teuchos::ParameterList box_;
+  bool cylinder_ = false;
+  Teuchos::ParameterList generator_;
 };
 
 }  // namespace
