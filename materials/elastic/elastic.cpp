@@ -6,6 +6,9 @@
 #include "materials/material.hpp"
 #include "materials/material_common.hpp"
 
+#include <algorithm>
+#include <vector>
+
 namespace kerf {
 
 namespace {
@@ -42,6 +45,9 @@ class Elastic : public Material {
 
   void initialize(const BlockContext& b) override {
     FieldStore& f = *b.fields;
+    int largest = 0;
+    for (int i = b.begin; i < b.end; ++i) largest = std::max(largest, b.offsets[i + 1] - b.offsets[i]);
+    scratch_.assign(6 * static_cast<size_t>(largest), 0.0);
     with_influence_function(b, [&](const auto& omega) {
       lps::weighted_volume(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates), f.get(field::volume),
                            f.get(field::horizon), omega, f.get(kWeightedVolume));
@@ -53,12 +59,10 @@ class Elastic : public Material {
     const float* damage = f.has_bond_field(field::bond_damage) ? f.bond(field::bond_damage) : nullptr;
     double* energy = f.has(kEnergy) ? f.get(kEnergy) : nullptr;
     with_influence_function(b, [&](const auto& omega) {
-      lps::dilatation(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates), f.get(field::current_position),
-                      f.get(field::volume), damage, f.get(kWeightedVolume), f.get(field::horizon), omega,
-                      f.get(kDilatation));
-      lps::force(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates), f.get(field::current_position),
-                 f.get(field::volume), damage, f.get(kWeightedVolume), f.get(kDilatation), f.get(field::horizon),
-                 c_.bulk, c_.shear, omega, f.get(field::force_density), energy);
+      lps::dilatation_and_force(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates),
+                                f.get(field::current_position), f.get(field::volume), damage, f.get(kWeightedVolume),
+                                f.get(field::horizon), c_.bulk, c_.shear, omega, f.get(kDilatation),
+                                f.get(field::force_density), energy, scratch_.data());
     });
   }
 
@@ -68,6 +72,7 @@ class Elastic : public Material {
  private:
   double density_;
   ElasticConstants c_;
+  std::vector<double> scratch_;  // per-bond geometry of one neighborhood (see lps_kernels.hpp)
 };
 
 }  // namespace

@@ -45,41 +45,64 @@ void dilatation(int begin, int end, const int* offsets, const int* neighbors, co
   }
 }
 
+// Dilatation and force of each point in one visit of its bonds (the force state of i needs only
+// theta_i and m_i): a first loop over i's bonds computes theta_i and keeps each bond's deformed
+// vector, length and extension in `scratch` (6 doubles per bond, sized for the largest
+// neighborhood by the caller); a second loop forms the forces from them while they are in cache.
+// Arithmetic and order are those of Peridigm's elastic.cxx, so results agree bit for bit.
+//
 // Scalar force state t = (1-d) [ omega theta (3K/m - alpha/3) |xi| + (1-d) omega alpha e ],
-// alpha = 15 mu / m (Peridigm's elastic.cxx form). The bond's force t * (unit deformed bond) acts
-// on i with V_j and on j (opposite) with V_i. Stored energy of the point (optional, J, as
-// Peridigm's Stored_Elastic_Energy): V_i W_i with the energy density
+// alpha = 15 mu / m. The bond's force t * (unit deformed bond) acts on i with V_j and on j
+// (opposite) with V_i. Stored energy of the point (optional, J, as Peridigm's
+// Stored_Elastic_Energy): V_i W_i with the energy density
 // W_i = K theta^2 / 2 + (alpha/2) sum_j (1-d) omega (e - theta |xi| / 3)^2 V_j.
 template <class Omega>
-void force(int begin, int end, const int* offsets, const int* neighbors, const double* x, const double* y,
-           const double* volume, const float* bond_damage, const double* m, const double* theta,
-           const double* horizon, double bulk, double shear, const Omega& omega, double* force_density,
-           double* energy) {
+void dilatation_and_force(int begin, int end, const int* offsets, const int* neighbors, const double* x,
+                          const double* y, const double* volume, const float* bond_damage, const double* m,
+                          const double* horizon, double bulk, double shear, const Omega& omega, double* theta,
+                          double* force_density, double* energy, double* scratch) {
   for (int i = begin; i < end; ++i) {
+    const double* xi = x + 3 * i;
+    const double* yi = y + 3 * i;
+    const int first = offsets[i], count = offsets[i + 1] - first;
+    const int* nbr = neighbors + first;
+    const float* dmg = bond_damage ? bond_damage + first : nullptr;
     if (!(m[i] > 0.0)) {
+      theta[i] = 0.0;
       if (energy) energy[i] = 0.0;
       continue;
     }
-    const double* xi = x + 3 * i;
-    const double* yi = y + 3 * i;
-    const double alpha = 15.0 * shear / m[i];
-    const double c_theta = theta[i] * (3.0 * bulk / m[i] - alpha / 3.0);
-    const double vi = volume[i];
-    double deviatoric = 0;
-    for (int b = offsets[i]; b < offsets[i + 1]; ++b) {
-      const int j = neighbors[b];
+    // Loop 1: bond geometry and dilatation.
+    double sum = 0.0;
+    for (int b = 0; b < count; ++b) {
+      const int j = nbr[b];
       const double dx = x[3 * j] - xi[0], dy = x[3 * j + 1] - xi[1], dz = x[3 * j + 2] - xi[2];
       const double zeta = std::sqrt(dx * dx + dy * dy + dz * dz);
       const double ex = y[3 * j] - yi[0], ey = y[3 * j + 1] - yi[1], ez = y[3 * j + 2] - yi[2];
-      const double dy_len = std::sqrt(ex * ex + ey * ey + ez * ez);
-      const double e = dy_len - zeta;
+      const double len = std::sqrt(ex * ex + ey * ey + ez * ez);
+      const double e = len - zeta;
+      const double intact = dmg ? 1.0 - dmg[b] : 1.0;
       const double w = omega(zeta, horizon[i]);
-      const double intact = bond_damage ? 1.0 - bond_damage[b] : 1.0;
+      sum += 3.0 * w * intact * zeta * e * volume[j] / m[i];
+      double* sb = scratch + 6 * b;
+      sb[0] = zeta, sb[1] = e, sb[2] = len, sb[3] = ex, sb[4] = ey, sb[5] = ez;
+    }
+    theta[i] = sum;
+    // Loop 2: forces.
+    const double alpha = 15.0 * shear / m[i];
+    const double c_theta = sum * (3.0 * bulk / m[i] - alpha / 3.0);
+    const double vi = volume[i];
+    double deviatoric = 0;
+    for (int b = 0; b < count; ++b) {
+      const int j = nbr[b];
+      const double* sb = scratch + 6 * b;
+      const double zeta = sb[0], e = sb[1], len = sb[2];
+      const double w = omega(zeta, horizon[i]);
+      const double intact = dmg ? 1.0 - dmg[b] : 1.0;
       const double t = intact * (w * c_theta * zeta + intact * w * alpha * e);
-      const double s = dy_len > 0.0 ? t / dy_len : 0.0;
-      const double bx = s * ex, by = s * ey, bz = s * ez;
+      const double s = len > 0.0 ? t / len : 0.0;
+      const double bx = s * sb[3], by = s * sb[4], bz = s * sb[5];
       const double vj = volume[j];
-      // Accumulated bond by bond, in Peridigm's order, so that results match it bit for bit.
       force_density[3 * i] += bx * vj;
       force_density[3 * i + 1] += by * vj;
       force_density[3 * i + 2] += bz * vj;
@@ -87,11 +110,11 @@ void force(int begin, int end, const int* offsets, const int* neighbors, const d
       force_density[3 * j + 1] -= by * vi;
       force_density[3 * j + 2] -= bz * vi;
       if (energy) {
-        const double ed = e - theta[i] * zeta / 3.0;
+        const double ed = e - sum * zeta / 3.0;
         deviatoric += intact * w * ed * ed * vj;
       }
     }
-    if (energy) energy[i] = (0.5 * bulk * theta[i] * theta[i] + 0.5 * alpha * deviatoric) * vi;
+    if (energy) energy[i] = (0.5 * bulk * sum * sum + 0.5 * alpha * deviatoric) * vi;
   }
 }
 
