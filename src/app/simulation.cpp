@@ -67,8 +67,8 @@ ComponentSpec top_level_spec() {
 }
 
 const std::vector<std::string>& unsupported_top_level() {
-  static const std::vector<std::string> names = {"Contact", "Restart", "Compute Class Parameters", "Compute",
-                                                 "Compute Class"};
+  static const std::vector<std::string> names = {"Contact", "Restart", "Data Loader", "Compute Class Parameters",
+                                                 "Compute", "Compute Class"};
   return names;
 }
 

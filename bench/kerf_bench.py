@@ -1,0 +1,578 @@
+#!/usr/bin/env python3
+"""Kerf benchmark suite (driver for bench/run.sh). Python 3 standard library only.
+
+Generates Peridigm-grammar YAML decks into a temporary folder, runs the kerf binary on them
+(serially and with mpirun), parses the timing summary kerf prints to stderr, and writes one CSV
+per benchmark plus summary.md under bench/results/<label>/.
+
+Benchmarks (see bench/README.md):
+  a  Peridigm anchor box: 46^3 points, delta = 3.015 dx, LPS + Critical Stretch, 40 Verlet steps;
+     variants without the damage model and with PMB; 1 and 2 ranks.
+  b  cost growth with the number of points (~1e4 ... ~3e5, 1e6 in full mode), log-log slopes.
+  c  cost growth with delta/dx = 2.015, 3.015, 4.015 at ~3e4 points, slope of time vs bonds.
+  d  neighbor search on a large box (100^3 = 1e6 points; 63^3 ~ 2.5e5 with --quick).
+"""
+import argparse
+import csv
+import datetime
+import math
+import os
+import re
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+BENCH_DIR = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.dirname(BENCH_DIR)
+
+# Peridigm 1.5 on this machine kind (/work/shared/REFERENCE.md, "Peridigm on this machine kind").
+PERIDIGM_RATE = 2.75e7      # directed bond updates per second per core, internal force
+PERIDIGM_WALL_S = 21.0      # whole run
+PERIDIGM_RSS_MB = 412.0     # peak RSS
+PERIDIGM_BONDS = 11.0e6     # directed bonds on the 46^3 box
+TARGET_FACTOR = 10.0        # Kerf target: >= 10x Peridigm's rate
+TARGET_BYTES_PER_BOND = 16.0
+
+DX = 1.0e-3                 # lattice spacing of every box (m)
+DENSITY, BULK, SHEAR = 7800.0, 130.0e9, 78.0e9
+CRITICAL_STRETCH = 0.01     # the imposed strain stays below 1e-4 here, so no bond breaks
+
+NUM = r"([-+0-9.eE]+|nan|inf)"
+RE_POINTS = re.compile(r"kerf: (\d+) points, (\d+) bonds \(" + NUM + r" per point\), (\d+) steps on (\d+) rank")
+RE_TIMES = re.compile(r"kerf: setup " + NUM + r" s \(partition \+ neighbor search " + NUM +
+                      r" s\), time stepping " + NUM + r" s, internal force " + NUM + r" s")
+RE_RATE = re.compile(r"kerf: " + NUM + r" bond updates/s \(" + NUM + r" per rank\), " + NUM +
+                     r" bytes per bond, peak RSS " + NUM + r" MB")
+RE_DT = re.compile(r"Verlet: dt = " + NUM + r" s \(stable estimate " + NUM + r" s\)")
+RE_RECORDS = re.compile(r"kerf: wrote \S+ \((\d+) records?\)")
+RE_GNU_WALL = re.compile(r"Elapsed \(wall clock\) time \(h:mm:ss or m:ss\): ([0-9:.]+)")
+RE_GNU_RSS = re.compile(r"Maximum resident set size \(kbytes\): (\d+)")
+
+FIELDS = ["bench", "case", "repeat", "ranks", "points", "bonds", "bonds_per_point", "horizon_over_dx",
+          "steps", "setup_s", "neighbor_s", "stepping_s", "force_s", "time_per_step_s",
+          "rate_updates_per_s", "rate_per_rank", "bytes_per_bond", "rss_mb", "wall_s",
+          "gnu_time_wall_s", "gnu_time_maxrss_mb", "dt_s", "stable_dt_s", "output_records",
+          "load_before", "load_after", "ok", "error"]
+
+
+# ----------------------------------------------------------------------------------------------
+# Decks
+# ----------------------------------------------------------------------------------------------
+def make_deck(n, ratio=3.015, material="Elastic", damage=True, steps=40, dt=1.0e-7, output=True):
+    """A PdQuickGrid box of n^3 points with spacing DX, Peridigm's YAML grammar."""
+    length = n * DX
+    horizon = ratio * DX
+    # Final Time = (steps + 1/2) dt so that floor((final - initial) / dt) = steps exactly.
+    final = (steps + 0.5) * dt
+    lines = [
+        "Peridigm:",
+        "  Discretization:",
+        '    Type: "PdQuickGrid"',
+        '    NeighborhoodType: "Spherical"',
+        "    TensorProduct3DMeshGenerator:",
+        '      Type: "PdQuickGrid"',
+        "      X Origin: 0.0",
+        "      Y Origin: 0.0",
+        "      Z Origin: 0.0",
+        "      X Length: %r" % length,
+        "      Y Length: %r" % length,
+        "      Z Length: %r" % length,
+        "      Number Points X: %d" % n,
+        "      Number Points Y: %d" % n,
+        "      Number Points Z: %d" % n,
+        "  Materials:",
+        "    Steel:",
+        '      Material Model: "%s"' % material,
+        "      Density: %r" % DENSITY,
+        "      Bulk Modulus: %r" % BULK,
+        "      Shear Modulus: %r" % SHEAR,
+    ]
+    if damage:
+        lines += [
+            "  Damage Models:",
+            "    Stretch:",
+            '      Damage Model: "Critical Stretch"',
+            "      Critical Stretch: %r" % CRITICAL_STRETCH,
+        ]
+    lines += [
+        "  Blocks:",
+        "    All:",
+        '      Block Names: "block_1"',
+        '      Material: "Steel"',
+    ]
+    if damage:
+        lines.append('      Damage Model: "Stretch"')
+    lines += [
+        "      Horizon: %r" % horizon,
+        "  Boundary Conditions:",
+        "    Kick:",
+        '      Type: "Initial Velocity"',
+        '      Block: "block_1"',
+        '      Coordinate: "x"',
+        '      Value: "10.0*x"',
+        "  Solver:",
+        "    Initial Time: 0.0",
+        "    Final Time: %r" % final,
+        "    Verlet:",
+        "      Fixed dt: %r" % dt,
+    ]
+    if output:
+        # Frequency above the step count: one output record (as in the Peridigm reference deck).
+        lines += [
+            "  Output:",
+            '    Output Filename: "box"',
+            "    Output Frequency: 1000",
+            "    Output Variables:",
+            "      Displacement: true",
+        ]
+        if damage:
+            lines.append("      Damage: true")
+    return "\n".join(lines) + "\n"
+
+
+# ----------------------------------------------------------------------------------------------
+# Running kerf
+# ----------------------------------------------------------------------------------------------
+class Runner:
+    def __init__(self, kerf, tmp, mpirun, gnu_time, timeout):
+        self.kerf, self.tmp, self.mpirun, self.gnu_time, self.timeout = kerf, tmp, mpirun, gnu_time, timeout
+        self.count = 0
+        self.log = open(os.path.join(tmp, "runs.log"), "w")
+
+    def run(self, bench, case, deck_text, ranks=1, repeat=1, extra=None):
+        self.count += 1
+        work = os.path.join(self.tmp, "%03d_%s_%s_np%d_r%d" % (self.count, bench, case, ranks, repeat))
+        os.makedirs(work)
+        deck = os.path.join(work, "deck.yaml")
+        with open(deck, "w") as f:
+            f.write(deck_text)
+        cmd = []
+        if self.gnu_time:
+            cmd += [self.gnu_time, "-v"]
+        if ranks > 1:
+            cmd += [self.mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)]
+        cmd += [self.kerf, deck, "--output-dir", work]
+        row = {k: "" for k in FIELDS}
+        row.update(bench=bench, case=case, repeat=repeat, ranks=ranks, ok=0)
+        if extra:
+            row.update(extra)
+        row["load_before"] = "%.2f" % os.getloadavg()[0]
+        sys.stderr.write("  [%s] %-28s np=%d rep=%d ... " % (bench, case, ranks, repeat))
+        sys.stderr.flush()
+        start = time.monotonic()
+        try:
+            p = subprocess.run(cmd, cwd=work, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               timeout=self.timeout, universal_newlines=True)
+            out, err, rc = p.stdout, p.stderr, p.returncode
+        except subprocess.TimeoutExpired as e:
+            out, err, rc = "", "timed out after %d s" % self.timeout, -1
+        wall = time.monotonic() - start
+        row["load_after"] = "%.2f" % os.getloadavg()[0]
+        row["wall_s"] = "%.3f" % wall
+        self.log.write("=== %s\n$ %s\n--- rc %d, %.3f s\n%s\n%s\n" % (work, " ".join(cmd), rc, wall, out, err))
+        self.log.flush()
+        # Outputs stay in the temp dir; remove the bulky ones right away.
+        for name in os.listdir(work):
+            if name.endswith(".e"):
+                os.remove(os.path.join(work, name))
+        text = err + "\n" + out
+        m1, m2, m3 = RE_POINTS.search(text), RE_TIMES.search(text), RE_RATE.search(text)
+        if rc != 0 or not (m1 and m2 and m3):
+            tail = [l for l in err.replace("\r", "\n").splitlines() if l.strip()][-3:]
+            row["error"] = ("rc %d: " % rc) + " | ".join(tail)[:300]
+            sys.stderr.write("FAILED (%s)\n" % row["error"])
+            return row
+        row.update(points=int(m1.group(1)), bonds=int(m1.group(2)), bonds_per_point=float(m1.group(3)),
+                   steps=int(m1.group(4)), ranks=int(m1.group(5)))
+        row.update(setup_s=float(m2.group(1)), neighbor_s=float(m2.group(2)), stepping_s=float(m2.group(3)),
+                   force_s=float(m2.group(4)))
+        row.update(rate_updates_per_s=float(m3.group(1)), rate_per_rank=float(m3.group(2)),
+                   bytes_per_bond=float(m3.group(3)), rss_mb=float(m3.group(4)))
+        row["time_per_step_s"] = row["stepping_s"] / row["steps"] if row["steps"] else ""
+        md = RE_DT.search(text)
+        if md:
+            row["dt_s"], row["stable_dt_s"] = float(md.group(1)), float(md.group(2))
+        mr = RE_RECORDS.search(text)
+        row["output_records"] = int(mr.group(1)) if mr else 0
+        mw, ms = RE_GNU_WALL.search(err), RE_GNU_RSS.search(err)
+        if mw:
+            parts = [float(x) for x in mw.group(1).split(":")]
+            secs = 0.0
+            for x in parts:
+                secs = secs * 60 + x
+            row["gnu_time_wall_s"] = secs
+        if ms:
+            # For mpirun this is the largest single process (GNU time cannot sum ranks).
+            row["gnu_time_maxrss_mb"] = round(int(ms.group(1)) / 1024.0, 1)
+        row["ok"] = 1
+        sys.stderr.write("%.2e updates/s, force %.3f s, search %.3f s, RSS %.1f MB, wall %.1f s\n" % (
+            row["rate_updates_per_s"], row["force_s"], row["neighbor_s"], row["rss_mb"], wall))
+        return row
+
+
+def write_csv(path, rows):
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=FIELDS)
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: fmt_csv(r.get(k, "")) for k in FIELDS})
+
+
+def fmt_csv(v):
+    if isinstance(v, float):
+        return "%.6g" % v
+    return v
+
+
+# ----------------------------------------------------------------------------------------------
+# Statistics in plain python
+# ----------------------------------------------------------------------------------------------
+def fit_line(xs, ys):
+    """Least squares y = a + b x; returns (a, b, r2)."""
+    n = len(xs)
+    if n < 2:
+        return float("nan"), float("nan"), float("nan")
+    mx, my = sum(xs) / n, sum(ys) / n
+    sxx = sum((x - mx) ** 2 for x in xs)
+    sxy = sum((x - mx) * (y - my) for x, y in zip(xs, ys))
+    syy = sum((y - my) ** 2 for y in ys)
+    if sxx == 0:
+        return float("nan"), float("nan"), float("nan")
+    b = sxy / sxx
+    a = my - b * mx
+    r2 = (sxy * sxy) / (sxx * syy) if syy > 0 else 1.0
+    return a, b, r2
+
+
+def loglog_slope(xs, ys):
+    pts = [(x, y) for x, y in zip(xs, ys) if x and y and x > 0 and y > 0]
+    if len(pts) < 2:
+        return float("nan"), float("nan")
+    _, b, r2 = fit_line([math.log(x) for x, _ in pts], [math.log(y) for _, y in pts])
+    return b, r2
+
+
+def median_row(rows, key="rate_updates_per_s"):
+    good = sorted([r for r in rows if r["ok"]], key=lambda r: r[key])
+    if not good:
+        return None
+    return good[(len(good) - 1) // 2]
+
+
+def e(v, digits=3):
+    if v == "" or v is None:
+        return "n/a"
+    if isinstance(v, float) and (math.isnan(v) or math.isinf(v)):
+        return "n/a"
+    return "%.*e" % (digits - 1, v)
+
+
+def f(v, digits=2):
+    if v == "" or v is None:
+        return "n/a"
+    if isinstance(v, float) and (math.isnan(v) or math.isinf(v)):
+        return "n/a"
+    return "%.*f" % (digits, v)
+
+
+# ----------------------------------------------------------------------------------------------
+# Benchmarks
+# ----------------------------------------------------------------------------------------------
+ANCHOR_CASES = [
+    ("lps_critical_stretch", dict(material="Elastic", damage=True), "LPS (`Elastic`) + `Critical Stretch` (the anchor)"),
+    ("lps_no_damage", dict(material="Elastic", damage=False), "LPS, no damage model"),
+    ("pmb_critical_stretch", dict(material="Elastic Bond Based", damage=True), "PMB (`Elastic Bond Based`) + `Critical Stretch`"),
+]
+
+
+def bench_a(runner, cfg):
+    rows = []
+    for rep in range(1, cfg.repeat + 1):
+        for case, kw, _ in ANCHOR_CASES:
+            for ranks in (1, cfg.np):
+                deck = make_deck(46, 3.015, steps=40, dt=1.0e-7, output=True, **kw)
+                rows.append(runner.run("a", case, deck, ranks=ranks, repeat=rep, extra={"horizon_over_dx": 3.015}))
+    return rows
+
+
+def scaling_sizes(quick):
+    return [22, 31, 46, 67] if quick else [22, 31, 46, 67, 100]
+
+
+def bench_b(runner, cfg):
+    rows = []
+    for n in scaling_sizes(cfg.quick):
+        deck = make_deck(n, 3.015, steps=cfg.scaling_steps, dt=5.0e-8, output=False)
+        rows.append(runner.run("b", "n%d" % n, deck, ranks=1, extra={"horizon_over_dx": 3.015}))
+    return rows
+
+
+def bench_c(runner, cfg):
+    rows = []
+    for ratio in (2.015, 3.015, 4.015):
+        deck = make_deck(31, ratio, steps=cfg.scaling_steps, dt=5.0e-8, output=False)
+        rows.append(runner.run("c", "ratio%.3f" % ratio, deck, ranks=1, extra={"horizon_over_dx": ratio}))
+    return rows
+
+
+def bench_d(runner, cfg):
+    rows = []
+    n = 63 if cfg.quick else 100
+    for ranks in (1, cfg.np):
+        deck = make_deck(n, 3.015, steps=1, dt=5.0e-8, output=False)
+        rows.append(runner.run("d", "n%d" % n, deck, ranks=ranks, extra={"horizon_over_dx": 3.015}))
+    return rows
+
+
+# ----------------------------------------------------------------------------------------------
+# Summary
+# ----------------------------------------------------------------------------------------------
+def sh(cmd):
+    try:
+        return subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
+                              universal_newlines=True, timeout=30).stdout.strip()
+    except Exception:
+        return ""
+
+
+def machine_info():
+    lscpu = sh(["lscpu"])
+    info = {}
+    for line in lscpu.splitlines():
+        if ":" in line:
+            k, v = line.split(":", 1)
+            info[k.strip()] = v.strip()
+    mem = ""
+    try:
+        with open("/proc/meminfo") as fh:
+            for line in fh:
+                if line.startswith("MemTotal"):
+                    mem = "%.1f GiB" % (int(line.split()[1]) / 1024.0 / 1024.0)
+    except OSError:
+        pass
+    return info, mem
+
+
+def summary(cfg, results, started, finished, tmp):
+    info, mem = machine_info()
+    commit = sh(["git", "-C", REPO, "rev-parse", "--short", "HEAD"]) or "unknown"
+    dirty = sh(["git", "-C", REPO, "status", "--porcelain", "--untracked-files=no"])
+    dirty_files = [l[3:] for l in dirty.splitlines() if l.strip()]
+    kerf_mtime = datetime.datetime.fromtimestamp(os.path.getmtime(cfg.kerf)).strftime("%Y-%m-%d %H:%M:%S")
+    L = []
+    L.append("# Kerf benchmarks (%s mode)" % ("quick" if cfg.quick else "full"))
+    L.append("")
+    L.append("| | |")
+    L.append("|---|---|")
+    L.append("| date | %s (finished %s) |" % (started.strftime("%Y-%m-%d %H:%M:%S"), finished.strftime("%H:%M:%S")))
+    L.append("| machine | %s; %s CPU(s), %s core(s) per socket x %s socket(s), %s thread(s) per core; %s RAM |" % (
+        info.get("Model name", "?"), info.get("CPU(s)", "?"), info.get("Core(s) per socket", "?"),
+        info.get("Socket(s)", "?"), info.get("Thread(s) per core", "?"), mem or "?"))
+    L.append("| git commit | `%s`%s |" % (commit, (" (working tree differs from it in: %s)" % ", ".join(
+        "`%s`" % x for x in dirty_files)) if dirty_files else ""))
+    L.append("| kerf binary | `%s` (built %s) |" % (cfg.kerf, kerf_mtime))
+    L.append("| parallel runs | `%s --allow-run-as-root --oversubscribe -np %d` |" % (os.path.basename(cfg.mpirun), cfg.np))
+    L.append("| GNU time | %s |" % (cfg.gnu_time or "not installed (kerf's own RSS figure only)"))
+    L.append("| load average at start | %s |" % cfg.load_start)
+    L.append("")
+    L.append("All figures are parsed from kerf's stderr summary (`rate` = directed bond updates per second in "
+             "the internal force = bonds x force evaluations / internal-force wall time, max over ranks; "
+             "`bytes/bond` = kerf's bond storage, neighbor ids + per-bond fields, beyond per-point data; "
+             "`RSS` = peak RSS summed over ranks). `wall` is the whole run as seen by this script "
+             "(process start to exit, mpirun included). The machine's cores are shared, so the load "
+             "average is recorded per run in the CSVs.")
+    L.append("")
+
+    if "a" in results:
+        rows = results["a"]
+        L.append("## a. Peridigm anchor box (46^3 = 97,336 points, delta = 3.015 dx, 40 Verlet steps)")
+        L.append("")
+        L.append("Peridigm 1.5 (serial, same scene, LPS + Critical Stretch): %.3g updates/s per core, "
+                 "whole run %.0f s, peak RSS %.0f MB. Kerf target: >= %.0fx the rate (%.3g), <= %.0f bytes per bond. "
+                 "%d repeat(s) per case; the median run by rate is shown, with the range over repeats." % (
+                     PERIDIGM_RATE, PERIDIGM_WALL_S, PERIDIGM_RSS_MB, TARGET_FACTOR, TARGET_FACTOR * PERIDIGM_RATE,
+                     TARGET_BYTES_PER_BOND, cfg.repeat))
+        L.append("")
+        L.append("| case | ranks | bonds | rate (updates/s) | per core | per core / Peridigm | range over repeats (per core) | "
+                 "force (s) | stepping (s) | setup (s) | search (s) | bytes/bond | RSS (MB) | RSS / Peridigm | "
+                 "wall (s) | wall / Peridigm |")
+        L.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+        for case, _, label in ANCHOR_CASES:
+            for ranks in sorted(set(r["ranks"] for r in rows)):
+                sel = [r for r in rows if r["case"] == case and r["ranks"] == ranks]
+                m = median_row(sel)
+                if m is None:
+                    L.append("| %s | %d | failed: %s |" % (label, ranks, sel[0]["error"] if sel else "not run"))
+                    continue
+                per = [r["rate_per_rank"] for r in sel if r["ok"]]
+                L.append("| %s | %d | %d | %s | %s | %s | %s – %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                    label, ranks, m["bonds"], e(m["rate_updates_per_s"]), e(m["rate_per_rank"]),
+                    f(m["rate_per_rank"] / PERIDIGM_RATE, 2) + "x", e(min(per)), e(max(per)),
+                    f(m["force_s"], 3), f(m["stepping_s"], 3), f(m["setup_s"], 3), f(m["neighbor_s"], 3),
+                    f(m["bytes_per_bond"], 1), f(m["rss_mb"], 1), f(m["rss_mb"] / PERIDIGM_RSS_MB, 2),
+                    f(float(m["wall_s"]), 2), f(float(m["wall_s"]) / PERIDIGM_WALL_S, 2)))
+        L.append("")
+        anchor = median_row([r for r in rows if r["case"] == "lps_critical_stretch" and r["ranks"] == 1])
+        nodmg = median_row([r for r in rows if r["case"] == "lps_no_damage" and r["ranks"] == 1])
+        if anchor:
+            L.append("- Anchor, serial: %s updates/s = **%sx Peridigm** (target %.0fx). Counting only the 40 steps "
+                     "(not the initial force evaluation) gives %s updates/s = %sx." % (
+                         e(anchor["rate_updates_per_s"]), f(anchor["rate_per_rank"] / PERIDIGM_RATE, 2), TARGET_FACTOR,
+                         e(anchor["bonds"] * anchor["steps"] / anchor["force_s"]),
+                         f(anchor["bonds"] * anchor["steps"] / anchor["force_s"] / PERIDIGM_RATE, 2)))
+            L.append("- Memory: %s bytes per bond (target <= %.0f); peak RSS %s MB vs Peridigm's %.0f MB, i.e. %s bytes "
+                     "of RSS per directed bond, everything included (Peridigm: %.0f)." % (
+                         f(anchor["bytes_per_bond"], 1), TARGET_BYTES_PER_BOND, f(anchor["rss_mb"], 1), PERIDIGM_RSS_MB,
+                         f(anchor["rss_mb"] * 1048576.0 / anchor["bonds"], 1), PERIDIGM_RSS_MB * 1048576.0 / PERIDIGM_BONDS))
+            if anchor.get("gnu_time_maxrss_mb") not in ("", None):
+                L.append("- GNU time's maximum RSS for the serial anchor run: %s MB; its wall time %s s." % (
+                    f(anchor["gnu_time_maxrss_mb"], 1), f(anchor["gnu_time_wall_s"], 2)))
+        if anchor and nodmg:
+            L.append("- Damage pass cost (serial): internal force %s s with Critical Stretch vs %s s without, "
+                     "i.e. %s s = %s%% of the anchor's force time." % (
+                         f(anchor["force_s"], 3), f(nodmg["force_s"], 3), f(anchor["force_s"] - nodmg["force_s"], 3),
+                         f(100.0 * (anchor["force_s"] - nodmg["force_s"]) / anchor["force_s"], 1)))
+        L.append("")
+
+    if "b" in results:
+        rows = [r for r in results["b"] if r["ok"]]
+        L.append("## b. Cost growth with points (delta = 3.015 dx, %d Verlet steps, serial, no output)" % cfg.scaling_steps)
+        L.append("")
+        L.append("| box | points | bonds | bonds/point | time/step (s) | force (s) | search (s) | setup (s) | rate (updates/s) | RSS (MB) |")
+        L.append("|---|---|---|---|---|---|---|---|---|---|")
+        for r in results["b"]:
+            if not r["ok"]:
+                L.append("| %s | failed: %s |" % (r["case"], r["error"]))
+                continue
+            L.append("| %s | %d | %d | %s | %s | %s | %s | %s | %s | %s |" % (
+                r["case"], r["points"], r["bonds"], f(r["bonds_per_point"], 1), e(r["time_per_step_s"]),
+                f(r["force_s"], 3), f(r["neighbor_s"], 3), f(r["setup_s"], 3), e(r["rate_updates_per_s"]), f(r["rss_mb"], 1)))
+        L.append("")
+        if len(rows) >= 2:
+            pts = [r["points"] for r in rows]
+            bonds = [r["bonds"] for r in rows]
+            L.append("Least-squares slopes of log(cost) against log(points) (target ~1); R^2 in brackets:")
+            L.append("")
+            for key, label in (("time_per_step_s", "time per step"), ("force_s", "internal force"),
+                               ("neighbor_s", "neighbor search"), ("setup_s", "setup"), ("rss_mb", "peak RSS")):
+                s, r2 = loglog_slope(pts, [r[key] for r in rows])
+                sb, r2b = loglog_slope(bonds, [r[key] for r in rows])
+                L.append("- %s: **%s** (%s) vs points; %s (%s) vs bonds" % (label, f(s, 3), f(r2, 4), f(sb, 3), f(r2b, 4)))
+            a, b, r2 = fit_line(bonds, [r["rss_mb"] * 1048576.0 for r in rows])
+            L.append("- linear fit RSS = a + b x bonds: a = %s MB, b = %s bytes per bond (R^2 %s); b includes the "
+                     "per-point data, which grows with the bonds here" % (f(a / 1048576.0, 1), f(b, 1), f(r2, 4)))
+            L.append("")
+            L.append("Small boxes have more surface points (fewer bonds per point), so slopes against points "
+                     "include the growth of bonds per point; the slopes against bonds remove it. RSS includes a "
+                     "fixed base (MPI, Trilinos, the binary), which pulls its slope below 1.")
+        L.append("")
+
+    if "c" in results:
+        rows = [r for r in results["c"] if r["ok"]]
+        L.append("## c. Cost growth with delta/dx (31^3 = 29,791 points, %d Verlet steps, serial, no output)" % cfg.scaling_steps)
+        L.append("")
+        L.append("| delta/dx | bonds | bonds/point | time/step (s) | force (s) | search (s) | rate (updates/s) | bytes/bond | RSS (MB) |")
+        L.append("|---|---|---|---|---|---|---|---|---|")
+        for r in results["c"]:
+            if not r["ok"]:
+                L.append("| %s | failed: %s |" % (r["case"], r["error"]))
+                continue
+            L.append("| %s | %d | %s | %s | %s | %s | %s | %s | %s |" % (
+                f(r["horizon_over_dx"], 3), r["bonds"], f(r["bonds_per_point"], 1), e(r["time_per_step_s"]),
+                f(r["force_s"], 3), f(r["neighbor_s"], 3), e(r["rate_updates_per_s"]), f(r["bytes_per_bond"], 1),
+                f(r["rss_mb"], 1)))
+        L.append("")
+        if len(rows) >= 2:
+            s, r2 = loglog_slope([r["bonds"] for r in rows], [r["time_per_step_s"] for r in rows])
+            sf, r2f = loglog_slope([r["bonds"] for r in rows], [r["force_s"] for r in rows])
+            sn, r2n = loglog_slope([r["bonds"] for r in rows], [r["neighbor_s"] for r in rows])
+            L.append("- slope of log(time per step) vs log(bonds): **%s** (R^2 %s); internal force: %s (R^2 %s); "
+                     "neighbor search: %s (R^2 %s). Target ~1 (cost proportional to bonds)." % (
+                         f(s, 3), f(r2, 4), f(sf, 3), f(r2f, 4), f(sn, 3), f(r2n, 4)))
+        L.append("")
+
+    if "d" in results:
+        L.append("## d. Neighbor search on a large box (delta = 3.015 dx, one Verlet step)")
+        L.append("")
+        L.append("| box | ranks | points | bonds | partition + neighbor search (s) | setup (s) | RSS (MB) | wall (s) |")
+        L.append("|---|---|---|---|---|---|---|---|")
+        for r in results["d"]:
+            if not r["ok"]:
+                L.append("| %s | %d | failed: %s |" % (r["case"], r["ranks"], r["error"]))
+                continue
+            L.append("| %s | %d | %d | %d | **%s** | %s | %s | %s |" % (
+                r["case"], r["ranks"], r["points"], r["bonds"], f(r["neighbor_s"], 3), f(r["setup_s"], 3),
+                f(r["rss_mb"], 1), f(float(r["wall_s"]), 2)))
+        L.append("")
+        for r in results["d"]:
+            if r["ok"]:
+                L.append("- %d ranks: %s points searched per second (%s bonds found per second)." % (
+                    r["ranks"], e(r["points"] / r["neighbor_s"]), e(r["bonds"] / r["neighbor_s"])))
+        L.append("")
+
+    L.append("## Files")
+    L.append("")
+    for b in sorted(results):
+        L.append("- `%s.csv`: one row per run (all parsed figures, load average before/after)" % NAMES[b])
+    L.append("")
+    return "\n".join(L) + "\n"
+
+
+NAMES = {"a": "a_anchor", "b": "b_points", "c": "c_horizon", "d": "d_neighbor_search"}
+BENCHES = {"a": bench_a, "b": bench_b, "c": bench_c, "d": bench_d}
+
+
+def main():
+    ap = argparse.ArgumentParser(description="Kerf benchmark suite")
+    ap.add_argument("--quick", action="store_true", help="smaller suite (a few minutes on 2 cores)")
+    ap.add_argument("--label", default=None, help="results folder name under bench/results (default: date)")
+    ap.add_argument("--only", default="abcd", help="benchmarks to run, e.g. 'a' or 'bd' (default abcd)")
+    ap.add_argument("--repeat", type=int, default=None, help="repeats of each anchor case (default 1 quick, 3 full)")
+    ap.add_argument("--np", type=int, default=2, help="ranks of the parallel runs (default 2)")
+    ap.add_argument("--keep", action="store_true", help="keep the temporary deck/output folder")
+    ap.add_argument("--timeout", type=int, default=1800, help="seconds per kerf run")
+    cfg = ap.parse_args()
+    cfg.kerf = os.path.abspath(os.environ.get("KERF", os.path.join(REPO, "build", "kerf")))
+    if not (os.path.isfile(cfg.kerf) and os.access(cfg.kerf, os.X_OK)):
+        sys.exit("bench: no kerf executable at %s (set KERF=/path/to/kerf)" % cfg.kerf)
+    cfg.mpirun = shutil.which("mpirun") or "mpirun"
+    cfg.gnu_time = "/usr/bin/time" if os.access("/usr/bin/time", os.X_OK) else None
+    cfg.repeat = cfg.repeat or (1 if cfg.quick else 3)
+    cfg.scaling_steps = 10
+    cfg.load_start = "%.2f %.2f %.2f" % os.getloadavg()
+    only = [c for c in cfg.only if c in BENCHES]
+    started = datetime.datetime.now()
+    label = cfg.label or started.strftime("%Y-%m-%d_%H%M%S") + ("_quick" if cfg.quick else "")
+    outdir = os.path.join(BENCH_DIR, "results", label)
+    os.makedirs(outdir, exist_ok=True)
+    tmp = tempfile.mkdtemp(prefix="kerf-bench-")
+    sys.stderr.write("bench: kerf %s, %s mode, results in %s, decks and outputs in %s\n" % (
+        cfg.kerf, "quick" if cfg.quick else "full", outdir, tmp))
+    runner = Runner(cfg.kerf, tmp, cfg.mpirun, cfg.gnu_time, cfg.timeout)
+    results = {}
+    for b in only:
+        sys.stderr.write("bench %s (%s)\n" % (b, NAMES[b]))
+        results[b] = BENCHES[b](runner, cfg)
+        write_csv(os.path.join(outdir, NAMES[b] + ".csv"), results[b])
+    finished = datetime.datetime.now()
+    text = summary(cfg, results, started, finished, tmp)
+    with open(os.path.join(outdir, "summary.md"), "w") as fh:
+        fh.write(text)
+    runner.log.close()
+    if cfg.keep:
+        sys.stderr.write("bench: kept %s (runs.log has every command and its stderr)\n" % tmp)
+    else:
+        shutil.rmtree(tmp, ignore_errors=True)
+    sys.stderr.write("bench: wrote %s (%.0f s)\n" % (os.path.join(outdir, "summary.md"),
+                                                   (finished - started).total_seconds()))
+    failed = sum(1 for rows in results.values() for r in rows if not r["ok"])
+    if failed:
+        sys.stderr.write("bench: %d run(s) failed; see the CSVs' error column\n" % failed)
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
