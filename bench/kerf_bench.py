@@ -18,6 +18,7 @@ import datetime
 import math
 import os
 import re
+import resource
 import shutil
 import statistics
 import subprocess
@@ -55,7 +56,7 @@ FIELDS = ["bench", "case", "repeat", "ranks", "points", "bonds", "bonds_per_poin
           "steps", "setup_s", "neighbor_s", "stepping_s", "force_s", "time_per_step_s",
           "rate_updates_per_s", "rate_per_rank", "bytes_per_bond", "rss_mb", "wall_s",
           "gnu_time_wall_s", "gnu_time_maxrss_mb", "dt_s", "stable_dt_s", "output_records",
-          "load_before", "load_after", "ok", "error"]
+          "load_before", "load_after", "others_cpus_before", "others_cpus_during", "waited_s", "ok", "error"]
 
 
 # ----------------------------------------------------------------------------------------------
@@ -134,11 +135,52 @@ def make_deck(n, ratio=3.015, material="Elastic", damage=True, steps=40, dt=1.0e
 
 
 # ----------------------------------------------------------------------------------------------
+# Machine load: how many CPUs other processes keep busy (the cores are shared)
+# ----------------------------------------------------------------------------------------------
+def cpu_busy_seconds():
+    """Busy CPU seconds of the whole machine since boot, from /proc/stat (None when unreadable)."""
+    try:
+        with open("/proc/stat") as fh:
+            v = [int(x) for x in fh.readline().split()[1:]]
+    except (OSError, ValueError):
+        return None
+    # user nice system idle iowait irq softirq steal ...
+    busy = v[0] + v[1] + v[2] + sum(v[5:8])
+    return busy / float(os.sysconf("SC_CLK_TCK"))
+
+
+def children_cpu_seconds():
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
+def others_busy(sample_s=1.0):
+    """CPUs kept busy by other processes over a short sample (this script sleeps meanwhile)."""
+    b0, t0 = cpu_busy_seconds(), time.monotonic()
+    if b0 is None:
+        return float("nan")
+    time.sleep(sample_s)
+    return (cpu_busy_seconds() - b0) / (time.monotonic() - t0)
+
+
+def wait_for_quiet(max_wait_s, threshold=0.3):
+    """Wait (at most max_wait_s) until other processes use under `threshold` CPUs; returns
+    (CPUs busy in the last sample, seconds waited)."""
+    start = time.monotonic()
+    busy = others_busy()
+    while busy > threshold and time.monotonic() - start < max_wait_s:
+        time.sleep(2.0)
+        busy = others_busy()
+    return busy, time.monotonic() - start
+
+
+# ----------------------------------------------------------------------------------------------
 # Running kerf
 # ----------------------------------------------------------------------------------------------
 class Runner:
-    def __init__(self, kerf, tmp, mpirun, gnu_time, timeout):
+    def __init__(self, kerf, tmp, mpirun, gnu_time, timeout, max_wait):
         self.kerf, self.tmp, self.mpirun, self.gnu_time, self.timeout = kerf, tmp, mpirun, gnu_time, timeout
+        self.max_wait = max_wait
         self.count = 0
         self.log = open(os.path.join(tmp, "runs.log"), "w")
 
@@ -160,8 +202,11 @@ class Runner:
         if extra:
             row.update(extra)
         row["load_before"] = "%.2f" % os.getloadavg()[0]
-        sys.stderr.write("  [%s] %-28s np=%d rep=%d ... " % (bench, case, ranks, repeat))
+        sys.stderr.write("  [%s] %-22s np=%d rep=%d ... " % (bench, case, ranks, repeat))
         sys.stderr.flush()
+        busy, waited = wait_for_quiet(self.max_wait)
+        row["others_cpus_before"], row["waited_s"] = round(busy, 2), round(waited, 1)
+        busy0, child0 = cpu_busy_seconds(), children_cpu_seconds()
         start = time.monotonic()
         try:
             p = subprocess.run(cmd, cwd=work, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
@@ -170,6 +215,10 @@ class Runner:
         except subprocess.TimeoutExpired as e:
             out, err, rc = "", "timed out after %d s" % self.timeout, -1
         wall = time.monotonic() - start
+        busy1, child1 = cpu_busy_seconds(), children_cpu_seconds()
+        if busy0 is not None and wall > 0:
+            # machine busy time minus this run's own CPU time, per second of the run
+            row["others_cpus_during"] = round(max(0.0, (busy1 - busy0) - (child1 - child0)) / wall, 2)
         row["load_after"] = "%.2f" % os.getloadavg()[0]
         row["wall_s"] = "%.3f" % wall
         self.log.write("=== %s\n$ %s\n--- rc %d, %.3f s\n%s\n%s\n" % (work, " ".join(cmd), rc, wall, out, err))
@@ -208,8 +257,9 @@ class Runner:
             # For mpirun this is the largest single process (GNU time cannot sum ranks).
             row["gnu_time_maxrss_mb"] = round(int(ms.group(1)) / 1024.0, 1)
         row["ok"] = 1
-        sys.stderr.write("%.2e updates/s, force %.3f s, search %.3f s, RSS %.1f MB, wall %.1f s\n" % (
-            row["rate_updates_per_s"], row["force_s"], row["neighbor_s"], row["rss_mb"], wall))
+        sys.stderr.write("%.2e updates/s, force %.3f s, search %.3f s, RSS %.1f MB, wall %.1f s, others %s CPUs\n" % (
+            row["rate_updates_per_s"], row["force_s"], row["neighbor_s"], row["rss_mb"], wall,
+            row["others_cpus_during"]))
         return row
 
 
@@ -371,8 +421,11 @@ def summary(cfg, results, started, finished, tmp):
     L.append("| machine | %s; %s CPU(s), %s core(s) per socket x %s socket(s), %s thread(s) per core; %s RAM |" % (
         info.get("Model name", "?"), info.get("CPU(s)", "?"), info.get("Core(s) per socket", "?"),
         info.get("Socket(s)", "?"), info.get("Thread(s) per core", "?"), mem or "?"))
-    L.append("| git commit | `%s`%s |" % (commit, (" (working tree differs from it in: %s)" % ", ".join(
-        "`%s`" % x for x in dirty_files)) if dirty_files else ""))
+    built_from = os.environ.get("KERF_COMMIT", "").strip()
+    if built_from:
+        L.append("| kerf built from | commit `%s` (as given by KERF_COMMIT) |" % built_from)
+    L.append("| git commit | `%s` (`git -C %s rev-parse --short HEAD` at run time)%s |" % (commit, REPO, (
+        "; working tree differs from it in: %s" % ", ".join("`%s`" % x for x in dirty_files)) if dirty_files else ""))
     L.append("| kerf binary | `%s` (built %s) |" % (cfg.kerf, kerf_mtime))
     L.append("| parallel runs | `%s --allow-run-as-root --oversubscribe -np %d` |" % (os.path.basename(cfg.mpirun), cfg.np))
     L.append("| GNU time | %s |" % (cfg.gnu_time or "not installed (kerf's own RSS figure only)"))
@@ -382,8 +435,17 @@ def summary(cfg, results, started, finished, tmp):
              "the internal force = bonds x force evaluations / internal-force wall time, max over ranks; "
              "`bytes/bond` = kerf's bond storage, neighbor ids + per-bond fields, beyond per-point data; "
              "`RSS` = peak RSS summed over ranks). `wall` is the whole run as seen by this script "
-             "(process start to exit, mpirun included). The machine's cores are shared, so the load "
-             "average is recorded per run in the CSVs.")
+             "(process start to exit, mpirun included). The machine's cores are shared: before each run "
+             "the script waits (up to %.0f s) for other processes to use under 0.3 CPUs, and every CSV row "
+             "records `others_cpus_during`, the CPUs other processes kept busy during that run (from "
+             "/proc/stat minus the run's own CPU time); rows with a large value are contaminated." % cfg.max_wait)
+    L.append("")
+    allrows = [r for rows in results.values() for r in rows if r["ok"] and r["others_cpus_during"] != ""]
+    if allrows:
+        worst = max(allrows, key=lambda r: r["others_cpus_during"])
+        L.append("Other processes during the runs: mean %s CPUs, worst %s CPUs (%s %s, %d rank(s))." % (
+            f(sum(r["others_cpus_during"] for r in allrows) / len(allrows), 2), f(worst["others_cpus_during"], 2),
+            worst["bench"], worst["case"], worst["ranks"]))
     L.append("")
 
     if "a" in results:
@@ -534,6 +596,9 @@ def main():
     ap.add_argument("--np", type=int, default=2, help="ranks of the parallel runs (default 2)")
     ap.add_argument("--keep", action="store_true", help="keep the temporary deck/output folder")
     ap.add_argument("--timeout", type=int, default=1800, help="seconds per kerf run")
+    ap.add_argument("--max-wait", type=float, default=None,
+                    help="before each run, wait up to this many seconds for other processes to use < 0.3 CPUs "
+                         "(default 20 quick, 90 full; 0 disables)")
     cfg = ap.parse_args()
     cfg.kerf = os.path.abspath(os.environ.get("KERF", os.path.join(REPO, "build", "kerf")))
     if not (os.path.isfile(cfg.kerf) and os.access(cfg.kerf, os.X_OK)):
@@ -551,7 +616,9 @@ def main():
     tmp = tempfile.mkdtemp(prefix="kerf-bench-")
     sys.stderr.write("bench: kerf %s, %s mode, results in %s, decks and outputs in %s\n" % (
         cfg.kerf, "quick" if cfg.quick else "full", outdir, tmp))
-    runner = Runner(cfg.kerf, tmp, cfg.mpirun, cfg.gnu_time, cfg.timeout)
+    if cfg.max_wait is None:
+        cfg.max_wait = 20.0 if cfg.quick else 90.0
+    runner = Runner(cfg.kerf, tmp, cfg.mpirun, cfg.gnu_time, cfg.timeout, cfg.max_wait)
     results = {}
     for b in only:
         sys.stderr.write("bench %s (%s)\n" % (b, NAMES[b]))

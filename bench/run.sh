@@ -11,6 +11,7 @@
 # --repeat  repeats of each anchor case (default 1 in quick mode, 3 in full mode)
 # --np      ranks of the parallel runs (default 2)
 # --keep    keep the temporary folder with the generated decks and runs.log
+# Set KERF_COMMIT=<sha> to record the commit the binary was built from (when it is not HEAD).
 # Needs bash, python3 (standard library only) and mpirun; uses /usr/bin/time -v when installed.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"

@@ -57,3 +57,18 @@ foreach(dir ${KERF_CASE_DIRS})
     endforeach()
   endforeach()
 endforeach()
+
+# Parallel consistency: each deck in consistency/ run serially and with 2 and 3 ranks must agree
+# to round-off (consistency/consistency.comp).
+file(GLOB KERF_CONSISTENCY_DECKS ${CMAKE_CURRENT_SOURCE_DIR}/consistency/*.yaml ${CMAKE_CURRENT_SOURCE_DIR}/consistency/*.xml)
+foreach(deck ${KERF_CONSISTENCY_DECKS})
+  get_filename_component(name ${deck} NAME_WE)
+  foreach(np 2 3)
+    set(test regression.consistency.${name}.np${np})
+    add_test(NAME ${test}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_consistency.sh $<TARGET_FILE:kerf> $<TARGET_FILE:kerf-diff>
+                     ${KERF_MPIEXEC} ${np} ${CMAKE_CURRENT_BINARY_DIR}/runs/consistency/${name}/np${np} ${deck}
+                     ${name}.e ${CMAKE_CURRENT_SOURCE_DIR}/consistency/consistency.comp)
+    set_tests_properties(${test} PROPERTIES LABELS "regression" PROCESSORS ${np} TIMEOUT 600)
+  endforeach()
+endforeach()

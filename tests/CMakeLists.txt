@@ -1,7 +1,14 @@
 find_package(GTest QUIET)
 kerf_require("GoogleTest" "libgtest-dev" GTest_FOUND)
 file(GLOB KERF_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(kerf_unit_tests ${KERF_UNIT_TESTS})
-target_link_libraries(kerf_unit_tests PRIVATE kerf_lib GTest::gtest GTest::gtest_main)
+# test_main.cpp holds main(): MPI/Kokkos are started lazily by the tests that need them
+# (kerf_test::ensure_mpi), so the binary links GTest::gtest, not GTest::gtest_main.
+add_executable(kerf_unit_tests ${CMAKE_CURRENT_SOURCE_DIR}/test_main.cpp ${KERF_UNIT_TESTS})
+target_link_libraries(kerf_unit_tests PRIVATE kerf_lib GTest::gtest)
+target_include_directories(kerf_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# End-to-end tests run the kerf executable and read files of the source tree.
+target_compile_definitions(kerf_unit_tests PRIVATE KERF_EXE="$<TARGET_FILE:kerf>"
+                                                   KERF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(kerf_unit_tests kerf)
 include(GoogleTest)
 gtest_discover_tests(kerf_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

@@ -332,9 +332,14 @@ void Simulation::build_scene() {
       if (!numeric) {
         std::ifstream in(deck_.resolve(text));
         if (!in) throw DeckError(path, "'" + text + "' is neither a list of point ids nor a readable file");
+        // One or more ids per line; lines starting with '#', '/' or '*' are comments (Peridigm's rule).
         words.clear();
-        std::string w;
-        while (in >> w) words.push_back(w);
+        std::string line;
+        while (std::getline(in, line)) {
+          size_t first = line.find_first_not_of(" \t\r");
+          if (first == std::string::npos || line[first] == '#' || line[first] == '/' || line[first] == '*') continue;
+          for (const auto& w : split_words(line)) words.push_back(w);
+        }
       }
       std::vector<long long> set;
       for (const auto& w : words) {

@@ -99,6 +99,7 @@ std::vector<int> partition_points(const PointCloud& cloud, MPI_Comm comm) {
   params.set("algorithm", "rcb");
   params.set("num_global_parts", size);
   params.set("imbalance_tolerance", 1.05);
+  params.sublist("zoltan_parameters").set("DEBUG_LEVEL", "0");  // Zoltan prints its settings otherwise
   auto tcomm = Teuchos::rcp(new Teuchos::MpiComm<int>(comm));
   Zoltan2::PartitioningProblem<Adapter> problem(&adapter, &params, tcomm);
   problem.solve();
