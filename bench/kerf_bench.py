@@ -410,7 +410,7 @@ def summary(cfg, results, started, finished, tmp):
     info, mem = machine_info()
     commit = sh(["git", "-C", REPO, "rev-parse", "--short", "HEAD"]) or "unknown"
     dirty = sh(["git", "-C", REPO, "status", "--porcelain", "--untracked-files=no"])
-    dirty_files = [l[3:] for l in dirty.splitlines() if l.strip()]
+    dirty_files = [l.strip().split(None, 1)[-1] for l in dirty.splitlines() if l.strip()]
     kerf_mtime = datetime.datetime.fromtimestamp(os.path.getmtime(cfg.kerf)).strftime("%Y-%m-%d %H:%M:%S")
     L = []
     L.append("# Kerf benchmarks (%s mode)" % ("quick" if cfg.quick else "full"))
@@ -460,8 +460,8 @@ def summary(cfg, results, started, finished, tmp):
         L.append("")
         L.append("| case | ranks | bonds | rate (updates/s) | per core | per core / Peridigm | range over repeats (per core) | "
                  "force (s) | stepping (s) | setup (s) | search (s) | bytes/bond | RSS (MB) | RSS / Peridigm | "
-                 "wall (s) | wall / Peridigm |")
-        L.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+                 "wall (s) | wall / Peridigm | others (CPUs) |")
+        L.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
         for case, _, label in ANCHOR_CASES:
             for ranks in sorted(set(r["ranks"] for r in rows)):
                 sel = [r for r in rows if r["case"] == case and r["ranks"] == ranks]
@@ -470,12 +470,12 @@ def summary(cfg, results, started, finished, tmp):
                     L.append("| %s | %d | failed: %s |" % (label, ranks, sel[0]["error"] if sel else "not run"))
                     continue
                 per = [r["rate_per_rank"] for r in sel if r["ok"]]
-                L.append("| %s | %d | %d | %s | %s | %s | %s – %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                L.append("| %s | %d | %d | %s | %s | %s | %s – %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
                     label, ranks, m["bonds"], e(m["rate_updates_per_s"]), e(m["rate_per_rank"]),
                     f(m["rate_per_rank"] / PERIDIGM_RATE, 2) + "x", e(min(per)), e(max(per)),
                     f(m["force_s"], 3), f(m["stepping_s"], 3), f(m["setup_s"], 3), f(m["neighbor_s"], 3),
                     f(m["bytes_per_bond"], 1), f(m["rss_mb"], 1), f(m["rss_mb"] / PERIDIGM_RSS_MB, 2),
-                    f(float(m["wall_s"]), 2), f(float(m["wall_s"]) / PERIDIGM_WALL_S, 2)))
+                    f(float(m["wall_s"]), 2), f(float(m["wall_s"]) / PERIDIGM_WALL_S, 2), m["others_cpus_during"]))
         L.append("")
         anchor = median_row([r for r in rows if r["case"] == "lps_critical_stretch" and r["ranks"] == 1])
         nodmg = median_row([r for r in rows if r["case"] == "lps_no_damage" and r["ranks"] == 1])

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cctype>
 #include <fstream>
 #include <set>
@@ -375,6 +376,13 @@ void Simulation::build_scene() {
   neighbor_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - search_start).count();
   s.local_ids.resize(s.dec.num_local);
   for (int i = 0; i < s.dec.num_local; ++i) s.local_ids[i] = cloud.id[s.dec.cloud_index[i]];
+  {
+    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (size_t i = 0; i < cloud.size(); ++i)
+      for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], cloud.x[3 * i + d]), hi[d] = std::max(hi[d], cloud.x[3 * i + d]);
+    for (int d = 0; d < 3; ++d) s.size_squared += (hi[d] - lo[d]) * (hi[d] - lo[d]);
+    if (!(s.size_squared > 0)) s.size_squared = 1.0;
+  }
   long long mine = static_cast<long long>(s.dec.bonds.num_bonds());
   MPI_Allreduce(&mine, &s.global_bonds, 1, MPI_LONG_LONG, MPI_SUM, comm_);
 

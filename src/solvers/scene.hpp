@@ -43,6 +43,7 @@ class Scene {
   bool has_damage = false;
   bool has_body_force = false;
   long long global_bonds = 0;    // directed bonds over all ranks
+  double size_squared = 0;       // squared diagonal of the body's bounding box
 
   BlockContext context(const SceneBlock& b, double dt = 0.0);
   BCState bc_state();

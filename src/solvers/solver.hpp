@@ -25,6 +25,11 @@ struct RunControl {
   void write_outputs(int step, double time, bool force = false) {
     for (auto& o : *outputs) o->write(step, time, output_context, force);
   }
+  bool output_due(int step) const {
+    for (const auto& o : *outputs)
+      if (o->frequency() > 0 && step % o->frequency() == 0) return true;
+    return false;
+  }
 };
 
 class Solver {

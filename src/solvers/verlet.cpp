@@ -71,7 +71,8 @@ class Verlet : public Solver {
       for (int k = 0; k < n3; ++k) v[k] += half_dt * a[k];
       s.fields.advance_state();
       const int global_step = rc.first_step + static_cast<int>(step);
-      if (step % 64 == 0 || step == nsteps) check_finite(s, step, t_new, dt, stable);
+      // Checked before any record is written, so a blown-up state never reaches an output file.
+      if (step % 64 == 0 || step == nsteps || rc.output_due(global_step)) check_finite(s, step, t_new, dt, stable);
       rc.write_outputs(global_step, t_new);
       progress.update(step, t_new);
     }
@@ -88,18 +89,23 @@ class Verlet : public Solver {
     return os.str();
   }
 
-  // A blown-up solution stops the run with what was written kept, never NaN output.
+  // A blown-up solution (a non-finite displacement, or one a thousand times the body's size)
+  // stops the run with what was written kept, never NaN output.
   void check_finite(Scene& s, long long step, double t, double dt, double stable) {
     const double* u = s.fields.get(field::displacement);
+    const double limit2 = 1e6 * s.size_squared;
     int bad = 0;
-    for (int k = 0; k < 3 * s.dec.num_owned && !bad; ++k) bad = !std::isfinite(u[k]);
+    for (int i = 0; i < s.dec.num_owned && !bad; ++i) {
+      const double u2 = u[3 * i] * u[3 * i] + u[3 * i + 1] * u[3 * i + 1] + u[3 * i + 2] * u[3 * i + 2];
+      bad = !(u2 <= limit2);  // also true for NaN
+    }
     int any = 0;
     MPI_Allreduce(&bad, &any, 1, MPI_INT, MPI_MAX, s.comm);
     if (!any) return;
     std::string cause = dt > stable ? "the time step " + fmt(dt) + " s exceeds the stable estimate " + fmt(stable) +
                                           " s: lower 'Fixed dt' or 'Safety Factor' in " + path_
                                     : "loads or boundary conditions too strong for the material, or a material instability";
-    throw RunError("solution blew up (non-finite displacement) by step " + std::to_string(step) + ", time " + fmt(t) +
+    throw RunError("solution blew up (non-finite or runaway displacement) by step " + std::to_string(step) + ", time " + fmt(t) +
                    " s; likely cause: " + cause + ". Output up to the last written record is kept.");
   }
 
