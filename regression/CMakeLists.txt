@@ -72,3 +72,25 @@ foreach(deck ${KERF_CONSISTENCY_DECKS})
     set_tests_properties(${test} PROPERTIES LABELS "regression" PROCESSORS ${np} TIMEOUT 600)
   endforeach()
 endforeach()
+
+# ParaView opens Kerf's files: the default scene (element and global variables) and a parallel
+# run, checked with pvbatch under xvfb-run (Debian's paraview, python3-paraview, xvfb; scripts/test.sh installs
+# them). Skipped with a message when they are absent.
+find_program(KERF_PVBATCH pvbatch)
+find_program(KERF_XVFB_RUN xvfb-run)
+if(KERF_PVBATCH AND KERF_XVFB_RUN)
+  set(pv ${CMAKE_CURRENT_SOURCE_DIR}/paraview/run_check.sh)
+  add_test(NAME paraview.default_scene
+           COMMAND bash ${pv} $<TARGET_FILE:kerf> ${KERF_MPIEXEC} 1 ${CMAKE_CURRENT_BINARY_DIR}/runs/paraview/default
+                   ${CMAKE_SOURCE_DIR}/input_decks/expanding_ring/expanding_ring.yaml expanding_ring.e 6120 12
+                   Displacement,Velocity Damage,Dilatation,Number_Of_Neighbors,Element_Id,Proc_Num
+                   Global_Kinetic_Energy,Global_Strain_Energy)
+  add_test(NAME paraview.parallel_run
+           COMMAND bash ${pv} $<TARGET_FILE:kerf> ${KERF_MPIEXEC} 2 ${CMAKE_CURRENT_BINARY_DIR}/runs/paraview/parallel
+                   ${CMAKE_CURRENT_SOURCE_DIR}/peridigm/WaveInBar/WaveInBar.xml WaveInBar.e 525 12
+                   Displacement,Velocity,Force_Density Element_Id,Proc_Num,Dilatation,Weighted_Volume,Damage,Number_Of_Neighbors -)
+  set_tests_properties(paraview.default_scene paraview.parallel_run PROPERTIES LABELS "regression;paraview" TIMEOUT 600)
+  set_tests_properties(paraview.parallel_run PROPERTIES PROCESSORS 2)
+else()
+  message(STATUS "ParaView checks skipped: pvbatch or xvfb-run not found (scripts/test.sh installs paraview, python3-paraview and xvfb)")
+endif()

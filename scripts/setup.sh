@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs Kerf's Debian 12 build dependencies (only the missing ones), then configures and builds.
-# Usage: scripts/setup.sh [--no-build] [--debug]
+# Usage: scripts/setup.sh [--no-build] [--debug] [--test-tools]
+#   --test-tools also installs what only the tests use (ParaView's pvpython and xvfb, to check
+#   that ParaView opens Kerf's files).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
@@ -17,6 +19,17 @@ packages=(
   libeigen3-dev                                    # small dense linear algebra (3x3, 6x6 solves)
 )
 
+build_type=Release
+do_build=1
+for a in "$@"; do
+  case "$a" in
+    --no-build) do_build=0 ;;
+    --debug) build_type=Debug ;;
+    --test-tools) packages+=(paraview python3-paraview xvfb xauth libgl1-mesa-dri) ;;
+    *) echo "setup: unknown option $a" >&2; exit 2 ;;
+  esac
+done
+
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -28,15 +41,6 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-build_type=Release
-do_build=1
-for a in "$@"; do
-  case "$a" in
-    --no-build) do_build=0 ;;
-    --debug) build_type=Debug ;;
-    *) echo "setup: unknown option $a" >&2; exit 2 ;;
-  esac
-done
 [ $do_build -eq 1 ] || exit 0
 
 cmake -S "$here" -B "$here/build" -DCMAKE_BUILD_TYPE=$build_type
