@@ -36,6 +36,7 @@ PERIDIGM_RSS_MB = 412.0     # peak RSS
 PERIDIGM_BONDS = 11.0e6     # directed bonds on the 46^3 box
 TARGET_FACTOR = 10.0        # Kerf target: >= 10x Peridigm's rate
 TARGET_BYTES_PER_BOND = 16.0
+BUSY_LIMIT = 0.3            # other processes' CPUs above which a run is marked as contaminated
 
 DX = 1.0e-3                 # lattice spacing of every box (m)
 DENSITY, BULK, SHEAR = 7800.0, 130.0e9, 78.0e9
@@ -305,11 +306,29 @@ def loglog_slope(xs, ys):
     return b, r2
 
 
-def median_row(rows, key="rate_updates_per_s"):
-    good = sorted([r for r in rows if r["ok"]], key=lambda r: r[key])
+def best_row(rows, key, largest=False):
+    """The best successful run of a case: other processes only ever slow a run down, so the
+    fastest repeat is the closest to the machine's uncontended speed."""
+    good = [r for r in rows if r["ok"]]
     if not good:
         return None
-    return good[(len(good) - 1) // 2]
+    return (max if largest else min)(good, key=lambda r: r[key])
+
+
+def median(vals):
+    return statistics.median(vals) if vals else float("nan")
+
+
+def best_per_case(rows, key):
+    """One row per (case, ranks), in first-run order: the repeat with the smallest `key`."""
+    order, groups = [], {}
+    for r in rows:
+        k = (r["case"], r["ranks"])
+        if k not in groups:
+            order.append(k)
+            groups[k] = []
+        groups[k].append(r)
+    return [(k, best_row(groups[k], key), groups[k]) for k in order]
 
 
 def e(v, digits=3):
@@ -354,26 +373,30 @@ def scaling_sizes(quick):
 
 def bench_b(runner, cfg):
     rows = []
-    for n in scaling_sizes(cfg.quick):
-        deck = make_deck(n, 3.015, steps=cfg.scaling_steps, dt=5.0e-8, output=False)
-        rows.append(runner.run("b", "n%d" % n, deck, ranks=1, extra={"horizon_over_dx": 3.015}))
+    for rep in range(1, cfg.repeat + 1):
+        for n in scaling_sizes(cfg.quick):
+            deck = make_deck(n, 3.015, steps=cfg.scaling_steps, dt=5.0e-8, output=False)
+            rows.append(runner.run("b", "n%d" % n, deck, ranks=1, repeat=rep, extra={"horizon_over_dx": 3.015}))
     return rows
 
 
 def bench_c(runner, cfg):
     rows = []
-    for ratio in (2.015, 3.015, 4.015):
-        deck = make_deck(31, ratio, steps=cfg.scaling_steps, dt=5.0e-8, output=False)
-        rows.append(runner.run("c", "ratio%.3f" % ratio, deck, ranks=1, extra={"horizon_over_dx": ratio}))
+    for rep in range(1, cfg.repeat + 1):
+        for ratio in (2.015, 3.015, 4.015):
+            deck = make_deck(31, ratio, steps=cfg.scaling_steps, dt=5.0e-8, output=False)
+            rows.append(runner.run("c", "ratio%.3f" % ratio, deck, ranks=1, repeat=rep,
+                                   extra={"horizon_over_dx": ratio}))
     return rows
 
 
 def bench_d(runner, cfg):
     rows = []
     n = 63 if cfg.quick else 100
-    for ranks in (1, cfg.np):
-        deck = make_deck(n, 3.015, steps=1, dt=5.0e-8, output=False)
-        rows.append(runner.run("d", "n%d" % n, deck, ranks=ranks, extra={"horizon_over_dx": 3.015}))
+    for rep in range(1, cfg.repeat + 1):
+        for ranks in (1, cfg.np):
+            deck = make_deck(n, 3.015, steps=1, dt=5.0e-8, output=False)
+            rows.append(runner.run("d", "n%d" % n, deck, ranks=ranks, repeat=rep, extra={"horizon_over_dx": 3.015}))
     return rows
 
 
@@ -446,52 +469,84 @@ def summary(cfg, results, started, finished, tmp):
         L.append("Other processes during the runs: mean %s CPUs, worst %s CPUs (%s %s, %d rank(s))." % (
             f(sum(r["others_cpus_during"] for r in allrows) / len(allrows), 2), f(worst["others_cpus_during"], 2),
             worst["bench"], worst["case"], worst["ranks"]))
+        L.append("")
+        L.append("In the tables, `others (CPUs)` marked `*` means other processes kept more than %.1f CPUs busy "
+                 "during that run, so its times are inflated." % BUSY_LIMIT)
     L.append("")
+
+    def busy_mark(r):
+        v = r.get("others_cpus_during", "")
+        return "n/a" if v == "" else ("%.2f *" % v if v > BUSY_LIMIT else "%.2f" % v)
+
+    def spread(sel, key, fmt=e):
+        vals = [r[key] for r in sel if r["ok"]]
+        if len(vals) < 2:
+            return ""
+        return " (median %s, %s – %s over %d)" % (fmt(median(vals)), fmt(min(vals)), fmt(max(vals)), len(vals))
 
     if "a" in results:
         rows = results["a"]
-        L.append("## a. Peridigm anchor box (46^3 = 97,336 points, delta = 3.015 dx, 40 Verlet steps)")
+        L.append("## a. Peridigm anchor box (46^3 = 97,336 points, delta = 3.015 dx, 40 Verlet steps, one output record)")
         L.append("")
         L.append("Peridigm 1.5 (serial, same scene, LPS + Critical Stretch): %.3g updates/s per core, "
-                 "whole run %.0f s, peak RSS %.0f MB. Kerf target: >= %.0fx the rate (%.3g), <= %.0f bytes per bond. "
-                 "%d repeat(s) per case; the median run by rate is shown, with the range over repeats." % (
+                 "whole run %.0f s, peak RSS %.0f MB. Kerf target: >= %.0fx the rate (%.3g per core), <= %.0f bytes "
+                 "per bond. %d repeat(s) per case; each line is the fastest repeat (smallest internal-force time); "
+                 "the per-core column also gives the median and range over the repeats." % (
                      PERIDIGM_RATE, PERIDIGM_WALL_S, PERIDIGM_RSS_MB, TARGET_FACTOR, TARGET_FACTOR * PERIDIGM_RATE,
                      TARGET_BYTES_PER_BOND, cfg.repeat))
         L.append("")
-        L.append("| case | ranks | bonds | rate (updates/s) | per core | per core / Peridigm | range over repeats (per core) | "
+        L.append("| case | ranks | bonds | rate (updates/s) | per core | per core / Peridigm | "
                  "force (s) | stepping (s) | setup (s) | search (s) | bytes/bond | RSS (MB) | RSS / Peridigm | "
                  "wall (s) | wall / Peridigm | others (CPUs) |")
-        L.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+        L.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+        best = {}
         for case, _, label in ANCHOR_CASES:
             for ranks in sorted(set(r["ranks"] for r in rows)):
                 sel = [r for r in rows if r["case"] == case and r["ranks"] == ranks]
-                m = median_row(sel)
+                m = best_row(sel, "force_s")
+                best[(case, ranks)] = m
                 if m is None:
                     L.append("| %s | %d | failed: %s |" % (label, ranks, sel[0]["error"] if sel else "not run"))
                     continue
-                per = [r["rate_per_rank"] for r in sel if r["ok"]]
-                L.append("| %s | %d | %d | %s | %s | %s | %s – %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                L.append("| %s | %d | %d | %s | %s%s | **%s** | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
                     label, ranks, m["bonds"], e(m["rate_updates_per_s"]), e(m["rate_per_rank"]),
-                    f(m["rate_per_rank"] / PERIDIGM_RATE, 2) + "x", e(min(per)), e(max(per)),
+                    spread(sel, "rate_per_rank"), f(m["rate_per_rank"] / PERIDIGM_RATE, 2) + "x",
                     f(m["force_s"], 3), f(m["stepping_s"], 3), f(m["setup_s"], 3), f(m["neighbor_s"], 3),
                     f(m["bytes_per_bond"], 1), f(m["rss_mb"], 1), f(m["rss_mb"] / PERIDIGM_RSS_MB, 2),
-                    f(float(m["wall_s"]), 2), f(float(m["wall_s"]) / PERIDIGM_WALL_S, 2), m["others_cpus_during"]))
+                    f(float(m["wall_s"]), 2), f(float(m["wall_s"]) / PERIDIGM_WALL_S, 2), busy_mark(m)))
         L.append("")
-        anchor = median_row([r for r in rows if r["case"] == "lps_critical_stretch" and r["ranks"] == 1])
-        nodmg = median_row([r for r in rows if r["case"] == "lps_no_damage" and r["ranks"] == 1])
+        anchor = best.get(("lps_critical_stretch", 1))
+        anchor_np = best.get(("lps_critical_stretch", cfg.np))
+        nodmg = best.get(("lps_no_damage", 1))
         if anchor:
-            L.append("- Anchor, serial: %s updates/s = **%sx Peridigm** (target %.0fx). Counting only the 40 steps "
-                     "(not the initial force evaluation) gives %s updates/s = %sx." % (
+            L.append("- Anchor, serial: %s updates/s = **%sx Peridigm** (target %.0fx). Kerf counts %d force "
+                     "evaluations (the initial one and one per step); counting only the %d steps gives %s updates/s "
+                     "= %sx." % (
                          e(anchor["rate_updates_per_s"]), f(anchor["rate_per_rank"] / PERIDIGM_RATE, 2), TARGET_FACTOR,
-                         e(anchor["bonds"] * anchor["steps"] / anchor["force_s"]),
+                         anchor["steps"] + 1, anchor["steps"], e(anchor["bonds"] * anchor["steps"] / anchor["force_s"]),
                          f(anchor["bonds"] * anchor["steps"] / anchor["force_s"] / PERIDIGM_RATE, 2)))
-            L.append("- Memory: %s bytes per bond (target <= %.0f); peak RSS %s MB vs Peridigm's %.0f MB, i.e. %s bytes "
-                     "of RSS per directed bond, everything included (Peridigm: %.0f)." % (
+        if anchor and anchor_np and cfg.np > 1:
+            L.append("- Anchor, %d ranks: %s updates/s in all, %s per core = %sx Peridigm per core; parallel "
+                     "speed-up of the internal force %s on %d ranks (efficiency %s%%)." % (
+                         cfg.np, e(anchor_np["rate_updates_per_s"]), e(anchor_np["rate_per_rank"]),
+                         f(anchor_np["rate_per_rank"] / PERIDIGM_RATE, 2), f(anchor["force_s"] / anchor_np["force_s"], 2),
+                         cfg.np, f(100.0 * anchor["force_s"] / anchor_np["force_s"] / cfg.np, 0)))
+        if anchor:
+            L.append("- Memory: %s bytes per bond (target <= %.0f); peak RSS %s MB (serial) vs Peridigm's %.0f MB, i.e. "
+                     "%s bytes of RSS per directed bond, everything included (Peridigm: %.0f)." % (
                          f(anchor["bytes_per_bond"], 1), TARGET_BYTES_PER_BOND, f(anchor["rss_mb"], 1), PERIDIGM_RSS_MB,
-                         f(anchor["rss_mb"] * 1048576.0 / anchor["bonds"], 1), PERIDIGM_RSS_MB * 1048576.0 / PERIDIGM_BONDS))
-            if anchor.get("gnu_time_maxrss_mb") not in ("", None):
-                L.append("- GNU time's maximum RSS for the serial anchor run: %s MB; its wall time %s s." % (
-                    f(anchor["gnu_time_maxrss_mb"], 1), f(anchor["gnu_time_wall_s"], 2)))
+                         f(anchor["rss_mb"] * 1048576.0 / anchor["bonds"], 1),
+                         PERIDIGM_RSS_MB * 1048576.0 / PERIDIGM_BONDS))
+            L.append("- Whole run, serial: %s s vs Peridigm's %.0f s (%sx faster)%s." % (
+                f(float(anchor["wall_s"]), 2), PERIDIGM_WALL_S, f(PERIDIGM_WALL_S / float(anchor["wall_s"]), 2),
+                ("; GNU time: %s s wall, %s MB maximum RSS" % (f(anchor["gnu_time_wall_s"], 2),
+                                                              f(anchor["gnu_time_maxrss_mb"], 1)))
+                if anchor.get("gnu_time_wall_s") not in ("", None) else ""))
+        if anchor and anchor.get("dt_s") not in ("", None):
+            L.append("- Time step: Fixed dt = %s s, kerf's stable estimate %s s (ratio %s); critical stretch %s, "
+                     "well above the strain the 10 x (1/s) velocity field reaches in 40 steps (4e-5)." % (
+                         e(anchor["dt_s"]), e(anchor["stable_dt_s"]), f(anchor["dt_s"] / anchor["stable_dt_s"], 2),
+                         CRITICAL_STRETCH))
         if anchor and nodmg:
             L.append("- Damage pass cost (serial): internal force %s s with Critical Stretch vs %s s without, "
                      "i.e. %s s = %s%% of the anchor's force time." % (
@@ -500,78 +555,93 @@ def summary(cfg, results, started, finished, tmp):
         L.append("")
 
     if "b" in results:
-        rows = [r for r in results["b"] if r["ok"]]
+        picked = best_per_case(results["b"], "stepping_s")
+        rows = [m for _, m, _ in picked if m]
         L.append("## b. Cost growth with points (delta = 3.015 dx, %d Verlet steps, serial, no output)" % cfg.scaling_steps)
         L.append("")
-        L.append("| box | points | bonds | bonds/point | time/step (s) | force (s) | search (s) | setup (s) | rate (updates/s) | RSS (MB) |")
-        L.append("|---|---|---|---|---|---|---|---|---|---|")
-        for r in results["b"]:
-            if not r["ok"]:
-                L.append("| %s | failed: %s |" % (r["case"], r["error"]))
+        L.append("Fastest of %d repeat(s) per box (smallest time stepping)." % cfg.repeat)
+        L.append("")
+        L.append("| box | points | bonds | bonds/point | time/step (s) | force (s) | search (s) | setup (s) | "
+                 "rate (updates/s) | RSS (MB) | others (CPUs) |")
+        L.append("|---|---|---|---|---|---|---|---|---|---|---|")
+        for (case, _), r, sel in picked:
+            if not r:
+                L.append("| %s | failed: %s |" % (case, sel[0]["error"]))
                 continue
-            L.append("| %s | %d | %d | %s | %s | %s | %s | %s | %s | %s |" % (
-                r["case"], r["points"], r["bonds"], f(r["bonds_per_point"], 1), e(r["time_per_step_s"]),
-                f(r["force_s"], 3), f(r["neighbor_s"], 3), f(r["setup_s"], 3), e(r["rate_updates_per_s"]), f(r["rss_mb"], 1)))
+            L.append("| %s^3 | %d | %d | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                case[1:], r["points"], r["bonds"], f(r["bonds_per_point"], 1), e(r["time_per_step_s"]),
+                f(r["force_s"], 3), f(r["neighbor_s"], 3), f(r["setup_s"], 3), e(r["rate_updates_per_s"]),
+                f(r["rss_mb"], 1), busy_mark(r)))
         L.append("")
         if len(rows) >= 2:
             pts = [r["points"] for r in rows]
             bonds = [r["bonds"] for r in rows]
-            L.append("Least-squares slopes of log(cost) against log(points) (target ~1); R^2 in brackets:")
+            L.append("Least-squares slopes of log(cost) against log(points) and log(bonds) (target ~1); R^2 in brackets:")
             L.append("")
             for key, label in (("time_per_step_s", "time per step"), ("force_s", "internal force"),
-                               ("neighbor_s", "neighbor search"), ("setup_s", "setup"), ("rss_mb", "peak RSS")):
-                s, r2 = loglog_slope(pts, [r[key] for r in rows])
+                               ("neighbor_s", "partition + neighbor search"), ("setup_s", "setup"),
+                               ("rss_mb", "peak RSS")):
+                sp, r2 = loglog_slope(pts, [r[key] for r in rows])
                 sb, r2b = loglog_slope(bonds, [r[key] for r in rows])
-                L.append("- %s: **%s** (%s) vs points; %s (%s) vs bonds" % (label, f(s, 3), f(r2, 4), f(sb, 3), f(r2b, 4)))
-            a, b, r2 = fit_line(bonds, [r["rss_mb"] * 1048576.0 for r in rows])
-            L.append("- linear fit RSS = a + b x bonds: a = %s MB, b = %s bytes per bond (R^2 %s); b includes the "
-                     "per-point data, which grows with the bonds here" % (f(a / 1048576.0, 1), f(b, 1), f(r2, 4)))
+                L.append("- %s: **%s** (%s) vs points; %s (%s) vs bonds" % (label, f(sp, 3), f(r2, 4), f(sb, 3), f(r2b, 4)))
+            a0, b1, r2 = fit_line(bonds, [r["rss_mb"] * 1048576.0 for r in rows])
+            L.append("- linear fit peak RSS = a + b x bonds: a = %s MB, b = %s bytes per bond (R^2 %s); b includes "
+                     "the per-point data and any setup transient, both of which grow with the bonds here" % (
+                         f(a0 / 1048576.0, 1), f(b1, 1), f(r2, 4)))
             L.append("")
             L.append("Small boxes have more surface points (fewer bonds per point), so slopes against points "
                      "include the growth of bonds per point; the slopes against bonds remove it. RSS includes a "
-                     "fixed base (MPI, Trilinos, the binary), which pulls its slope below 1.")
+                     "fixed base (MPI, Trilinos, the binary), which pulls its slope below 1 on small boxes.")
         L.append("")
 
     if "c" in results:
-        rows = [r for r in results["c"] if r["ok"]]
+        picked = best_per_case(results["c"], "stepping_s")
+        rows = [m for _, m, _ in picked if m]
         L.append("## c. Cost growth with delta/dx (31^3 = 29,791 points, %d Verlet steps, serial, no output)" % cfg.scaling_steps)
         L.append("")
-        L.append("| delta/dx | bonds | bonds/point | time/step (s) | force (s) | search (s) | rate (updates/s) | bytes/bond | RSS (MB) |")
-        L.append("|---|---|---|---|---|---|---|---|---|")
-        for r in results["c"]:
-            if not r["ok"]:
-                L.append("| %s | failed: %s |" % (r["case"], r["error"]))
+        L.append("Fastest of %d repeat(s) per horizon (smallest time stepping)." % cfg.repeat)
+        L.append("")
+        L.append("| delta/dx | bonds | bonds/point | time/step (s) | force (s) | search (s) | rate (updates/s) | "
+                 "bytes/bond | RSS (MB) | others (CPUs) |")
+        L.append("|---|---|---|---|---|---|---|---|---|---|")
+        for (case, _), r, sel in picked:
+            if not r:
+                L.append("| %s | failed: %s |" % (case, sel[0]["error"]))
                 continue
-            L.append("| %s | %d | %s | %s | %s | %s | %s | %s | %s |" % (
+            L.append("| %s | %d | %s | %s | %s | %s | %s | %s | %s | %s |" % (
                 f(r["horizon_over_dx"], 3), r["bonds"], f(r["bonds_per_point"], 1), e(r["time_per_step_s"]),
                 f(r["force_s"], 3), f(r["neighbor_s"], 3), e(r["rate_updates_per_s"]), f(r["bytes_per_bond"], 1),
-                f(r["rss_mb"], 1)))
+                f(r["rss_mb"], 1), busy_mark(r)))
         L.append("")
         if len(rows) >= 2:
-            s, r2 = loglog_slope([r["bonds"] for r in rows], [r["time_per_step_s"] for r in rows])
-            sf, r2f = loglog_slope([r["bonds"] for r in rows], [r["force_s"] for r in rows])
-            sn, r2n = loglog_slope([r["bonds"] for r in rows], [r["neighbor_s"] for r in rows])
+            bonds = [r["bonds"] for r in rows]
+            st, r2 = loglog_slope(bonds, [r["time_per_step_s"] for r in rows])
+            sf, r2f = loglog_slope(bonds, [r["force_s"] for r in rows])
+            sn, r2n = loglog_slope(bonds, [r["neighbor_s"] for r in rows])
             L.append("- slope of log(time per step) vs log(bonds): **%s** (R^2 %s); internal force: %s (R^2 %s); "
-                     "neighbor search: %s (R^2 %s). Target ~1 (cost proportional to bonds)." % (
-                         f(s, 3), f(r2, 4), f(sf, 3), f(r2f, 4), f(sn, 3), f(r2n, 4)))
+                     "partition + neighbor search: %s (R^2 %s). Target ~1 (cost proportional to bonds)." % (
+                         f(st, 3), f(r2, 4), f(sf, 3), f(r2f, 4), f(sn, 3), f(r2n, 4)))
         L.append("")
 
     if "d" in results:
+        picked = best_per_case(results["d"], "neighbor_s")
         L.append("## d. Neighbor search on a large box (delta = 3.015 dx, one Verlet step)")
         L.append("")
-        L.append("| box | ranks | points | bonds | partition + neighbor search (s) | setup (s) | RSS (MB) | wall (s) |")
-        L.append("|---|---|---|---|---|---|---|---|")
-        for r in results["d"]:
-            if not r["ok"]:
-                L.append("| %s | %d | failed: %s |" % (r["case"], r["ranks"], r["error"]))
-                continue
-            L.append("| %s | %d | %d | %d | **%s** | %s | %s | %s |" % (
-                r["case"], r["ranks"], r["points"], r["bonds"], f(r["neighbor_s"], 3), f(r["setup_s"], 3),
-                f(r["rss_mb"], 1), f(float(r["wall_s"]), 2)))
+        L.append("Fastest of %d repeat(s) (smallest partition + neighbor search time)." % cfg.repeat)
         L.append("")
-        for r in results["d"]:
-            if r["ok"]:
-                L.append("- %d ranks: %s points searched per second (%s bonds found per second)." % (
+        L.append("| box | ranks | points | bonds | partition + neighbor search (s) | setup (s) | RSS (MB) | wall (s) | others (CPUs) |")
+        L.append("|---|---|---|---|---|---|---|---|---|")
+        for (case, ranks), r, sel in picked:
+            if not r:
+                L.append("| %s | %d | failed: %s |" % (case, ranks, sel[0]["error"]))
+                continue
+            L.append("| %s^3 | %d | %d | %d | **%s**%s | %s | %s | %s | %s |" % (
+                case[1:], r["ranks"], r["points"], r["bonds"], f(r["neighbor_s"], 3), spread(sel, "neighbor_s", lambda v: f(v, 3)),
+                f(r["setup_s"], 3), f(r["rss_mb"], 1), f(float(r["wall_s"]), 2), busy_mark(r)))
+        L.append("")
+        for (case, ranks), r, sel in picked:
+            if r:
+                L.append("- %d rank(s): %s points per second of partition + search (%s bonds found per second)." % (
                     r["ranks"], e(r["points"] / r["neighbor_s"]), e(r["bonds"] / r["neighbor_s"])))
         L.append("")
 

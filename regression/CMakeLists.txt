@@ -5,6 +5,10 @@ if(NOT KERF_BUILD_TESTS)
   return()
 endif()
 
+# kerf-check: Kerf's own cases checked against analytic solutions and conservation laws.
+add_executable(kerf-check kerf/checks/kerf_check.cpp)
+target_link_libraries(kerf-check PRIVATE kerf_diff_lib)
+
 # Every case folder under peridigm/ (Peridigm's own cases, decks unmodified) and kerf/ (Kerf's
 # cases) is found by convention: each gold file NAME_gold.e is compared with the output NAME.e of
 # the deck NAME.xml / NAME.yaml (or the folder's only deck), using NAME.comp (or the folder's only
@@ -12,7 +16,7 @@ endif()
 find_program(KERF_MPIEXEC NAMES mpiexec mpirun REQUIRED)
 file(GLOB KERF_CASE_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/peridigm/* ${CMAKE_CURRENT_SOURCE_DIR}/kerf/*)
 foreach(dir ${KERF_CASE_DIRS})
-  if(NOT IS_DIRECTORY ${dir})
+  if(NOT IS_DIRECTORY ${dir} OR dir MATCHES "/kerf/checks$")
     continue()
   endif()
   get_filename_component(case ${dir} NAME)
@@ -22,6 +26,14 @@ foreach(dir ${KERF_CASE_DIRS})
   if(EXISTS ${dir}/ranks)
     file(STRINGS ${dir}/ranks ranks)
     string(REPLACE " " ";" ranks "${ranks}")
+  endif()
+  if(EXISTS ${dir}/check)
+    file(GLOB deck ${dir}/*.yaml ${dir}/*.xml)
+    get_filename_component(name ${deck} NAME_WE)
+    add_test(NAME regression.${suite}.${case}.physics
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kerf/run_checks.sh $<TARGET_FILE:kerf> $<TARGET_FILE:kerf-check>
+                     ${CMAKE_CURRENT_BINARY_DIR}/runs/${suite}/${case}/physics ${deck} ${name}.e ${dir}/check)
+    set_tests_properties(regression.${suite}.${case}.physics PROPERTIES LABELS "regression" TIMEOUT 600)
   endif()
   file(GLOB golds ${dir}/*_gold.e)
   file(GLOB decks ${dir}/*.xml ${dir}/*.yaml)

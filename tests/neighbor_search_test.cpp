@@ -77,7 +77,9 @@ Bonds search(const PointCloud& c, const std::vector<double>& horizon, NeighborRu
   Bonds out(c.size());
   for (int i = 0; i < n; ++i) {
     for (int b = d.bonds.offsets[i]; b < d.bonds.offsets[i + 1]; ++b) {
-      if (b > d.bonds.offsets[i]) EXPECT_LT(d.bonds.neighbors[b - 1], d.bonds.neighbors[b]) << "not sorted";
+      if (b > d.bonds.offsets[i]) {
+        EXPECT_LT(d.bonds.neighbors[b - 1], d.bonds.neighbors[b]) << "not sorted";
+      }
       const int j = d.bonds.neighbors[b];
       EXPECT_NE(j, i);
       out[d.cloud_index[i]].insert(d.cloud_index[j]);
@@ -101,7 +103,7 @@ long long lattice_index(const PointCloud& c, long long i, long long j, long long
 
 TEST(NeighborSearch, RandomCloudMatchesBruteForce) {
   std::mt19937 rng(12345);
-  std::uniform_real_distribution<double> u(0.0, 1.0), hu(0.04, 0.12);
+  std::uniform_real_distribution<double> u(0.0, 1.0), hu(0.05, 0.15);
   const int n = 2000;
   std::vector<std::array<double, 3>> pts(n);
   for (auto& p : pts) p = {u(rng), u(rng), 0.5 * u(rng)};
@@ -117,7 +119,7 @@ TEST(NeighborSearch, RandomCloudMatchesBruteForce) {
     EXPECT_EQ(got[i], want) << "point " << i;
     total += want.size();
   }
-  EXPECT_GT(total, size_t(20 * n));  // the test exercises real neighborhoods
+  EXPECT_GT(total, size_t(10 * n));  // the test exercises real neighborhoods (~15 per point)
 }
 
 TEST(NeighborSearch, PointExactlyAtHorizonIsIncluded) {

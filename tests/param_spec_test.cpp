@@ -260,7 +260,7 @@ TEST(ParamSpec, NumberForExpressionIsKeptExactAsText) {
 }
 
 TEST(ParamSpec, DefaultValueKeepsAllDigits) {
-  GTEST_SKIP() << "BUG: src/core/param_spec.cpp:123 ComponentSpec::optional_double stores the default as "
+  GTEST_SKIP() << "BUG: src/core/param_spec.cpp:104 ComponentSpec::optional_double stores the default as "
                   "format_bound(def) (ostream, 6 significant digits) and check() fills it in with "
                   "std::stod(default_text), so a default of 1.23456789e-3 becomes 1.23457e-3";
   ComponentSpec s("S", "");

@@ -1,0 +1,121 @@
+// kerf-check: checks a Kerf output file against a physical expectation that does not come from
+// Kerf itself (an analytic solution or a conservation law), so that a gold file is only accepted
+// once it is right, and stays right.
+//
+//   kerf-check oscillator FILE ID1 ID2 OMEGA V0 TOL
+//       two points released with velocities +V0/-V0 along x: their separation change follows
+//       -(2 V0 / OMEGA) sin(OMEGA t); the worst error over all records, relative to the
+//       amplitude, must be below TOL.
+//   kerf-check energy FILE TOL
+//       Global_Kinetic_Energy + Global_Strain_Energy stays within TOL (relative) of its first value.
+//   kerf-check field FILE VARIABLE EXPECTED TOL [ID ...]
+//       the element VARIABLE at the last record, at the given ids (all when none), is within TOL
+//       (relative) of EXPECTED.
+// Exit 0 when the expectation holds, 1 when it does not, 2 on bad input.
+#include "exodus_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+namespace {
+
+using kerf::diff::ExodusData;
+using kerf::diff::Variable;
+
+const Variable* find(const std::vector<Variable>& vars, const std::string& name) {
+  for (const auto& v : vars)
+    if (v.name == name) return &v;
+  return nullptr;
+}
+
+long index_of(const std::vector<int64_t>& ids, int64_t id) {
+  for (size_t k = 0; k < ids.size(); ++k)
+    if (ids[k] == id) return static_cast<long>(k);
+  return -1;
+}
+
+int oscillator(const ExodusData& d, int64_t id1, int64_t id2, double omega, double v0, double tol) {
+  const Variable* ux = find(d.nodal, "DisplacementX");
+  long a = index_of(d.node_ids, id1), b = index_of(d.node_ids, id2);
+  if (!ux || a < 0 || b < 0) {
+    std::fprintf(stderr, "kerf-check: need DisplacementX and nodes %lld, %lld\n", (long long)id1, (long long)id2);
+    return 2;
+  }
+  const double amplitude = 2.0 * v0 / omega;
+  double worst = 0;
+  for (size_t s = 0; s < d.times.size(); ++s) {
+    const double separation = ux->values[s][b] - ux->values[s][a];
+    const double expected = -amplitude * std::sin(omega * d.times[s]);
+    worst = std::max(worst, std::fabs(separation - expected) / amplitude);
+  }
+  std::printf("oscillator: worst error %.3e of the amplitude %.6e over %zu records (tolerance %.1e)\n", worst,
+              amplitude, d.times.size(), tol);
+  return worst <= tol ? 0 : 1;
+}
+
+int energy(const ExodusData& d, double tol) {
+  const Variable* ke = find(d.global, "Global_Kinetic_Energy");
+  const Variable* se = find(d.global, "Global_Strain_Energy");
+  if (!ke || !se || d.times.empty()) {
+    std::fprintf(stderr, "kerf-check: need Global_Kinetic_Energy and Global_Strain_Energy\n");
+    return 2;
+  }
+  const double e0 = ke->values[0][0] + se->values[0][0];
+  double worst = 0;
+  for (size_t s = 0; s < d.times.size(); ++s)
+    worst = std::max(worst, std::fabs(ke->values[s][0] + se->values[s][0] - e0) / std::fabs(e0));
+  std::printf("energy: initial %.6e J, worst relative drift %.3e over %zu records (tolerance %.1e)\n", e0, worst,
+              d.times.size(), tol);
+  return worst <= tol ? 0 : 1;
+}
+
+int field(const ExodusData& d, const std::string& name, double expected, double tol, const std::vector<int64_t>& ids) {
+  const Variable* v = find(d.element, name);
+  if (!v || d.times.empty()) {
+    std::fprintf(stderr, "kerf-check: no element variable %s\n", name.c_str());
+    return 2;
+  }
+  const auto& last = v->values.back();
+  double worst = 0;
+  size_t checked = 0;
+  for (size_t k = 0; k < last.size(); ++k) {
+    if (!ids.empty() && std::find(ids.begin(), ids.end(), d.element_ids[k]) == ids.end()) continue;
+    worst = std::max(worst, std::fabs(last[k] - expected) / std::fabs(expected));
+    ++checked;
+  }
+  std::printf("field %s: %zu values, worst relative difference %.3e from %.6e (tolerance %.1e)\n", name.c_str(),
+              checked, worst, expected, tol);
+  return checked > 0 && worst <= tol ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: kerf-check oscillator|energy|field FILE ...\n");
+    return 2;
+  }
+  const std::string what = argv[1];
+  ExodusData d;
+  try {
+    d = kerf::diff::read_exodus(argv[2]);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "kerf-check: %s\n", e.what());
+    return 2;
+  }
+  if (what == "oscillator" && argc == 8)
+    return oscillator(d, std::atoll(argv[3]), std::atoll(argv[4]), std::atof(argv[5]), std::atof(argv[6]),
+                      std::atof(argv[7]));
+  if (what == "energy" && argc == 4) return energy(d, std::atof(argv[3]));
+  if (what == "field" && argc >= 6) {
+    std::vector<int64_t> ids;
+    for (int k = 6; k < argc; ++k) ids.push_back(std::atoll(argv[k]));
+    return field(d, argv[3], std::atof(argv[4]), std::atof(argv[5]), ids);
+  }
+  std::fprintf(stderr, "kerf-check: bad arguments for '%s'\n", what.c_str());
+  return 2;
+}

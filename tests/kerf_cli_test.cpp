@@ -1,0 +1,131 @@
+// End to end: the `kerf` executable on small decks written into a temp folder. A bad deck must
+// exit with code 2, name the deck path of the problem on stderr, and write no output file.
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+using kerf_test::replace_once;
+using kerf_test::run_kerf;
+using kerf_test::TempDir;
+
+namespace {
+
+struct CliCase {
+  const char* name;
+  bool xml;
+  const char* from;
+  const char* to;
+  const char* expect;  // stderr must contain this (the path and the gist)
+};
+
+}  // namespace
+
+TEST(KerfCli, Help) {
+  TempDir dir;
+  const auto r = run_kerf({"--help"}, dir.path());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("usage: kerf"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("'Elastic'"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("'Elastic Bond Based'"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("'Verlet'"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("'Critical Stretch'"), std::string::npos) << r.out;
+}
+
+TEST(KerfCli, ParametersOfAComponent) {
+  TempDir dir;
+  const auto r = run_kerf({"--parameters", "Elastic"}, dir.path());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("Bulk Modulus"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Density (a number, kg/m^3, required)"), std::string::npos) << r.out;
+  const auto v = run_kerf({"--parameters", "Verlet"}, dir.path());
+  EXPECT_EQ(v.exit_code, 0);
+  EXPECT_NE(v.out.find("Fixed dt"), std::string::npos) << v.out;
+}
+
+TEST(KerfCli, ParametersOfAnUnknownComponent) {
+  TempDir dir;
+  const auto r = run_kerf({"--parameters", "Nope"}, dir.path());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("no component named 'Nope'"), std::string::npos) << r.out;
+}
+
+TEST(KerfCli, BadCommandLines) {
+  TempDir dir;
+  EXPECT_EQ(run_kerf({"--frobnicate"}, dir.path()).exit_code, 2);
+  const auto r = run_kerf({"--quiet", "missing.yaml"}, dir.path());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("cannot open deck file 'missing.yaml'"), std::string::npos) << r.err;
+  const auto v = run_kerf({"--version"}, dir.path());
+  EXPECT_EQ(v.exit_code, 0);
+  EXPECT_EQ(v.out.rfind("kerf ", 0), 0u) << v.out;
+}
+
+TEST(KerfCli, ValidDecksRunAndWriteTheirOutput) {
+  // The counterpart of the failure cases below: the same decks, unbroken, do write a file.
+  for (bool xml : {false, true}) {
+    TempDir dir;
+    const std::string deck = xml ? "deck.xml" : "deck.yaml";
+    kerf_test::write_file(dir.file(deck), xml ? kerf_test::valid_xml_deck("result") : kerf_test::valid_yaml_deck("result"));
+    const auto r = run_kerf({deck, "--quiet"}, dir.path());
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(dir.entries(), (std::vector<std::string>{deck, "result.e"})) << deck;
+  }
+}
+
+TEST(KerfCli, OutputDirAndCheckMode) {
+  TempDir dir, out;
+  kerf_test::write_file(dir.file("deck.yaml"), kerf_test::valid_yaml_deck("result"));
+  const auto c = run_kerf({"deck.yaml", "--check"}, dir.path());
+  EXPECT_EQ(c.exit_code, 0) << c.err;
+  EXPECT_NE(c.out.find("deck.yaml is valid"), std::string::npos) << c.out;
+  EXPECT_EQ(dir.entries(), (std::vector<std::string>{"deck.yaml"}));  // --check writes nothing
+  const auto r = run_kerf({dir.file("deck.yaml"), "--quiet", "--output-dir", out.path()}, dir.path());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(out.entries(), (std::vector<std::string>{"result.e"}));
+  EXPECT_EQ(dir.entries(), (std::vector<std::string>{"deck.yaml"}));
+}
+
+class KerfCliDeckError : public ::testing::TestWithParam<CliCase> {};
+
+TEST_P(KerfCliDeckError, ExitsTwoNamesPathWritesNothing) {
+  const CliCase& c = GetParam();
+  TempDir dir;
+  const std::string deck = c.xml ? "deck.xml" : "deck.yaml";
+  const std::string text = c.xml ? kerf_test::valid_xml_deck("result") : kerf_test::valid_yaml_deck("result");
+  kerf_test::write_file(dir.file(deck), replace_once(text, c.from, c.to));
+  const auto r = run_kerf({deck}, dir.path());  // not --check: a real run must stop before any output
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("kerf: error in " + deck + ": "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(c.expect), std::string::npos) << r.err;
+  EXPECT_EQ(dir.entries(), (std::vector<std::string>{deck})) << "output written for a bad deck";
+}
+
+const CliCase kCliCases[] = {
+    {"YamlMisspelledParameter", false, "Bulk Modulus:", "Bulk Modulous:",
+     "Materials/My Material/Bulk Modulous: unknown parameter for Elastic (did you mean 'Bulk Modulus'?)"},
+    {"XmlMisspelledParameter", true, "name=\"Bulk Modulus\"", "name=\"Bulk Modulous\"",
+     "Materials/My Material/Bulk Modulous: unknown parameter for Elastic (did you mean 'Bulk Modulus'?)"},
+    {"YamlWrongType", false, "Density: 7800.0", "Density: abc", "Materials/My Material/Density: value 'abc' is not a number"},
+    {"XmlMissingRequired", true, "<Parameter name=\"Density\" type=\"double\" value=\"7800.0\"/>", "",
+     "Materials/My Material/Density: missing required parameter"},
+    {"YamlNegativeHorizon", false, "Horizon: 1.5", "Horizon: -1.5", "must be > 0"},
+    {"XmlZeroDensity", true, "name=\"Density\" type=\"double\" value=\"7800.0\"",
+     "name=\"Density\" type=\"double\" value=\"0.0\"", "Materials/My Material/Density: value 0 is out of range"},
+    {"XmlNegativeModulus", true, "value=\"130.0e9\"", "value=\"-130.0e9\"", "Materials/My Material/Bulk Modulus: value"},
+    {"YamlFinalBeforeInitial", false, "Final Time: 0.00003", "Final Time: -0.00003",
+     "Solver/Final Time: value -0.000030 must be greater than Initial Time"},
+    {"XmlUnknownModel", true, "value=\"Elastic\"", "value=\"elastic bond based\"",
+     "did you mean 'Elastic Bond Based'?"},
+    {"YamlBlockNotInMesh", false, "Block Names: \"block_1\"", "Block Names: \"block_1 block_7\"",
+     "Blocks/My Group of Blocks/Block Names: the mesh has no block 'block_7'"},
+    {"XmlNodeSetNotInMesh", true, "name=\"Node Set\" type=\"string\" value=\"Left Node Set\"",
+     "name=\"Node Set\" type=\"string\" value=\"Right Node Set\"",
+     "Boundary Conditions/Left Velocity/Node Set: no node set named 'Right Node Set'"},
+    {"YamlUnknownOutputVariable", false, "Displacement: true", "Displacment: true",
+     "Output/Output Variables/Displacment: unknown output variable (did you mean 'Displacement'?)"},
+    {"YamlOutputNoModelComputes", false, "Material Model: \"Elastic\"", "Material Model: \"Elastic Bond Based\"",
+     "Output Variables/Dilatation: no model of this deck computes Dilatation"},
+};
+
+INSTANTIATE_TEST_SUITE_P(Deck, KerfCliDeckError, ::testing::ValuesIn(kCliCases),
+                         [](const ::testing::TestParamInfo<CliCase>& i) { return std::string(i.param.name); });
