@@ -4,6 +4,8 @@
 #include "core/errors.hpp"
 #include "core/param_spec.hpp"
 
+#include <cmath>
+
 namespace kerf {
 
 struct ElasticConstants {
@@ -20,7 +22,10 @@ inline ComponentSpec& add_elastic_constant_params(ComponentSpec& s) {
   ParamSpec e{"Young's Modulus", ParamType::Double, false, "", "Pa", "Young's modulus E", 0.0};
   e.min_exclusive = true;
   s.add(e);
-  s.add({"Poisson's Ratio", ParamType::Double, false, "", "", "Poisson's ratio nu", -1.0, 0.5});
+  ParamSpec nu{"Poisson's Ratio", ParamType::Double, false, "", "", "Poisson's ratio nu (-1 < nu < 0.5)", -1.0, 0.5};
+  nu.min_exclusive = true;
+  nu.max_exclusive = true;
+  s.add(nu);
   return s;
 }
 
@@ -49,9 +54,9 @@ inline ElasticConstants read_elastic_constants(const Teuchos::ParameterList& p, 
     double G = get("Shear Modulus"), nu = get("Poisson's Ratio");
     c = {2 * G * (1 + nu) / (3 * (1 - 2 * nu)), G};
   }
-  if (!(c.bulk > 0) || !(c.shear > 0))
+  if (!(c.bulk > 0) || !(c.shear > 0) || !std::isfinite(c.bulk) || !std::isfinite(c.shear))
     throw DeckError(path, "the elastic constants given make a non-positive bulk or shear modulus (K = " +
-                              std::to_string(c.bulk) + ", G = " + std::to_string(c.shear) + ")");
+                              format_number(c.bulk) + ", G = " + format_number(c.shear) + "): they must be positive and finite)");
   return c;
 }
 

@@ -149,12 +149,6 @@ TEST(DeckCheck, XmlStringWhereNumberExpected) {
 }
 
 TEST(DeckCheck, XmlTypedValueThatIsNotANumber) {
-  GTEST_SKIP() << "BUG: src/core/deck.cpp:45 hands XML decks to Teuchos::getParametersFromXmlString, which "
-                  "converts type=\"double\" value=\"abc\" to 0 and type=\"int\" value=\"4.5\" to 4 without an "
-                  "error, so e.g. X Origin 'abc' runs with 0 and Density 'abc' reports 'value 0 is out of range'; "
-                  "fix: before Teuchos parses, walk the XML (Teuchos::StringInputSource(text).getObject()) and "
-                  "check that every <Parameter type=\"double|int\"> value parses completely (else DeckError "
-                  "naming the list path), or read typed values as strings and let ComponentSpec::check convert";
   const std::string deck = replace_once(kerf_test::valid_xml_deck("out"),
                                         "name=\"X Origin\" type=\"double\" value=\"0.0\"",
                                         "name=\"X Origin\" type=\"double\" value=\"abc\"");
@@ -172,29 +166,22 @@ TEST(DeckCheck, NonPositiveHorizonIsDeckError) {
   const kerf::DeckError neg =
       setup_error(replace_once(kerf_test::valid_yaml_deck("out"), "Horizon: 1.5", "Horizon: -1.5"), "yaml");
   EXPECT_EQ(neg.path().rfind("Blocks", 0), 0u) << neg.what();
-  EXPECT_NE(std::string(neg.what()).find("at point 1 of block 'block_1' must be > 0"), std::string::npos) << neg.what();
+  EXPECT_NE(std::string(neg.what()).find("at point 1 of block 'block_1' must be a positive number"), std::string::npos) << neg.what();
   // An expression that is 0 from x = 2 on: point 3 (x = 2.5) is the first without a horizon.
   const kerf::DeckError zero = setup_error(
       replace_once(kerf_test::valid_yaml_deck("out"), "Horizon: 1.5",
                    "Horizon: \"if(x < 2){value = 1.5;} else{value = 0.0;}\""),
       "yaml");
-  EXPECT_NE(std::string(zero.what()).find("at point 3 of block 'block_1' must be > 0"), std::string::npos)
+  EXPECT_NE(std::string(zero.what()).find("at point 3 of block 'block_1' must be a positive number"), std::string::npos)
       << zero.what();
 }
 
 TEST(DeckCheck, HorizonErrorNamesTheHorizonParameter) {
-  GTEST_SKIP() << "BUG: src/app/simulation.cpp:311 reports a non-positive horizon as DeckError(\"Blocks\", ...) "
-                  "instead of naming the parameter, e.g. 'Blocks/My Group of Blocks/Horizon' (errors.hpp: each "
-                  "DeckError names the deck path of its parameter); fix: keep the block list's path with "
-                  "horizon_of[] and throw DeckError(join_path(path, \"Horizon\"), ...)";
   const std::string deck = replace_once(kerf_test::valid_yaml_deck("out"), "Horizon: 1.5", "Horizon: -1.5");
   EXPECT_EQ(setup_error(deck, "yaml").path(), "Blocks/My Group of Blocks/Horizon");
 }
 
 TEST(DeckCheck, TimeErrorShowsTheValuesGiven) {
-  GTEST_SKIP() << "BUG: src/app/simulation.cpp:218 formats the times with std::to_string (%f, 6 decimals): "
-                  "Initial Time 5e-8 and Final Time 2e-8 give 'value 0.000000 must be greater than Initial Time "
-                  "0.000000'; fix: format with ostream / %g (as format_bound in param_spec.cpp)";
   std::string deck = replace_once(kerf_test::valid_yaml_deck("out"), "Initial Time: 0.0", "Initial Time: 5.0e-8");
   deck = replace_once(deck, "Final Time: 0.00003", "Final Time: 2.0e-8");
   const kerf::DeckError e = setup_error(deck, "yaml");
@@ -204,9 +191,6 @@ TEST(DeckCheck, TimeErrorShowsTheValuesGiven) {
 }
 
 TEST(DeckCheck, NodeSetSuggestionUsesTheDeckSpelling) {
-  GTEST_SKIP() << "BUG (cosmetic): src/app/simulation.cpp:460 suggests the tidied name (did you mean "
-                  "'LEFT_NODE_SET'?) instead of the name the deck defines ('Left Node Set'); fix: keep the "
-                  "original spelling next to the tidy key and suggest that";
   const std::string deck =
       replace_once(kerf_test::valid_yaml_deck("out"), "Node Set: \"Left Node Set\"", "Node Set: \"Left Node St\"");
   const kerf::DeckError e = setup_error(deck, "yaml");

@@ -118,10 +118,6 @@ TEST(TextFile, MissingFileIsDeckError) {
 }
 
 TEST(TextFile, RejectsTrailingTextAndNonIntegerBlock) {
-  GTEST_SKIP() << "BUG: src/discretization/text_file.cpp:41 reads a line with `ls >> x >> y >> z >> b >> v` and "
-                  "never checks that the line is used up, so '0 0 0 1.5 0.5' is read as block 1, volume 0.5 (the "
-                  "'.5' of the block column), and a swapped 'x y z volume block' line '0 0 0 0.001 1' as block 0, "
-                  "volume 0.001, both silently";
   kerf_test::TempDir dir;
   EXPECT_THROW(load_text(dir, "0 0 0 1.5 0.5\n"), kerf::DeckError);
   EXPECT_THROW(load_text(dir, "0 0 0 0.001 1\n"), kerf::DeckError);

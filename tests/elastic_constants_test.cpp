@@ -63,11 +63,6 @@ TEST(ElasticConstants, NonPositiveResultIsAnError) {
 }
 
 TEST(ElasticConstants, SingularCombinationsAreErrors) {
-  GTEST_SKIP() << "BUG: materials/elastic_constants.hpp:52 checks only `!(c.bulk > 0) || !(c.shear > 0)`, which "
-                  "+inf passes: Poisson's Ratio 0.5 (allowed: the spec's max is inclusive, line 22) gives K = E/0 = "
-                  "inf, nu = -1 gives G = inf, K & E with E = 9K gives G = inf, G & E with E = 3G gives K = inf; "
-                  "fix: also require std::isfinite(c.bulk) && std::isfinite(c.shear) (and make nu's range "
-                  "-1 < nu < 0.5 exclusive)";
   EXPECT_THROW(kerf::read_elastic_constants(given({{"Young's Modulus", 1e9}, {"Poisson's Ratio", 0.5}}), "M"),
                kerf::DeckError);
   EXPECT_THROW(kerf::read_elastic_constants(given({{"Young's Modulus", 1e9}, {"Poisson's Ratio", -1.0}}), "M"),

@@ -260,9 +260,6 @@ TEST(ParamSpec, NumberForExpressionIsKeptExactAsText) {
 }
 
 TEST(ParamSpec, DefaultValueKeepsAllDigits) {
-  GTEST_SKIP() << "BUG: src/core/param_spec.cpp:104 ComponentSpec::optional_double stores the default as "
-                  "format_bound(def) (ostream, 6 significant digits) and check() fills it in with "
-                  "std::stod(default_text), so a default of 1.23456789e-3 becomes 1.23457e-3";
   ComponentSpec s("S", "");
   s.optional_double("Tolerance", 1.23456789e-3, "", "a tolerance");
   ParameterList l;

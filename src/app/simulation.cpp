@@ -215,9 +215,9 @@ void Simulation::build_solvers_and_outputs() {
     sl.initial_time = get_double(s, "Initial Time", name);
     sl.final_time = get_double(s, "Final Time", name);
     if (!(sl.final_time > sl.initial_time))
-      throw DeckError(join_path(name, "Final Time"), "value " + std::to_string(sl.final_time) +
+      throw DeckError(join_path(name, "Final Time"), "value " + format_number(sl.final_time) +
                                                          " must be greater than Initial Time " +
-                                                         std::to_string(sl.initial_time));
+                                                         format_number(sl.initial_time));
     if (sl.initial_time < previous_final)
       throw DeckError(join_path(name, "Initial Time"), "solver lists must follow each other in time");
     previous_final = sl.final_time;
@@ -280,6 +280,7 @@ void Simulation::build_scene() {
   std::vector<Material*> material_of(nb, nullptr);
   std::vector<DamageModel*> damage_of(nb, nullptr);
   std::vector<const Expression*> horizon_of(nb, nullptr);
+  std::vector<std::string> horizon_path_of(nb);
   std::vector<std::unique_ptr<Expression>> horizons;
   for (auto it = blocks.begin(); it != blocks.end(); ++it) {
     const std::string name = blocks.name(it);
@@ -297,6 +298,7 @@ void Simulation::build_scene() {
       const std::string dm = get_string(b, "Damage Model", path);
       damage_of[index] = dm.empty() ? nullptr : damage_by_name_[dm];
       horizon_of[index] = horizons.back().get();
+      horizon_path_of[index] = join_path(path, "Horizon");
     }
   }
   for (size_t b = 0; b < nb; ++b)
@@ -307,15 +309,20 @@ void Simulation::build_scene() {
   std::vector<double> horizon(cloud.size());
   for (size_t i = 0; i < cloud.size(); ++i) {
     const double h = (*horizon_of[cloud.block[i]])(cloud.x[3 * i], cloud.x[3 * i + 1], cloud.x[3 * i + 2], 0.0);
-    if (!(h > 0))
-      throw DeckError("Blocks", "horizon " + std::to_string(h) + " at point " + std::to_string(cloud.id[i]) +
-                                    " of block '" + cloud.block_names[cloud.block[i]] + "' must be > 0");
+    if (!(h > 0) || !std::isfinite(h))
+      throw DeckError(horizon_path_of[cloud.block[i]],
+                      "horizon " + format_number(h) + " at point " + std::to_string(cloud.id[i]) + " of block '" +
+                          cloud.block_names[cloud.block[i]] + "' must be a positive number");
     horizon[i] = h;
   }
 
   // Node sets: mesh node sets, and "... Node Set" definitions in Boundary Conditions.
   std::map<std::string, std::vector<long long>> node_sets;  // by tidy name
-  for (const auto& kv : cloud.node_sets) node_sets[tidy(kv.first)] = kv.second;
+  std::map<std::string, std::string> node_set_spelling;     // tidy name -> as the mesh or deck spells it
+  for (const auto& kv : cloud.node_sets) {
+    node_sets[tidy(kv.first)] = kv.second;
+    node_set_spelling[tidy(kv.first)] = kv.first;
+  }
   std::unordered_map<long long, long long> index_of_id;
   for (size_t i = 0; i < cloud.size(); ++i) index_of_id[cloud.id[i]] = static_cast<long long>(i);
   Teuchos::ParameterList* bcs = p.isSublist("Boundary Conditions") ? &p.sublist("Boundary Conditions") : nullptr;
@@ -357,6 +364,7 @@ void Simulation::build_scene() {
         set.push_back(found->second);
       }
       node_sets[tidy(name)] = set;
+      node_set_spelling[tidy(name)] = name;
     }
   }
 
@@ -445,7 +453,7 @@ void Simulation::build_scene() {
   if (bcs) {
     size_t k = 0;
     std::vector<std::string> set_names;
-    for (const auto& kv : node_sets) set_names.push_back(kv.first);
+    for (const auto& kv : node_set_spelling) set_names.push_back(kv.second);
     for (auto it = bcs->begin(); it != bcs->end(); ++it) {
       const std::string name = bcs->name(it);
       if (!bcs->isSublist(name)) continue;
@@ -457,7 +465,7 @@ void Simulation::build_scene() {
         auto found = node_sets.find(tidy(ns));
         if (found == node_sets.end())
           throw DeckError(join_path(path, "Node Set"), "no node set named '" + ns + "' in the mesh or the deck" +
-                                                           did_you_mean_hint(tidy(ns), set_names));
+                                                           did_you_mean_hint(ns, set_names));
         for (long long ci : found->second)
           if (local_of_cloud[ci] >= 0) points.push_back(local_of_cloud[ci]);
       } else {

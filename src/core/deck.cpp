@@ -2,7 +2,9 @@
 
 #include "core/errors.hpp"
 
+#include <Teuchos_StringInputSource.hpp>
 #include <Teuchos_XMLParameterListHelpers.hpp>
+#include <Teuchos_XMLParameterListReader.hpp>
 #include <Teuchos_YamlParameterListHelpers.hpp>
 
 #include <fstream>
@@ -14,6 +16,33 @@ namespace {
 
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// Teuchos reads type="double" value="abc" as 0 and type="int" value="4.5" as 4 without a word, so
+// every typed value is checked before the XML tree becomes a ParameterList.
+void check_xml_values(const Teuchos::XMLObject& node, const std::string& path) {
+  for (int k = 0; k < node.numChildren(); ++k) {
+    const Teuchos::XMLObject& child = node.getChild(k);
+    const std::string name = child.hasAttribute("name") ? child.getAttribute("name") : "";
+    const std::string here = path.empty() ? name : path + "/" + name;
+    if (child.getTag() == "ParameterList") {
+      check_xml_values(child, here);
+      continue;
+    }
+    if (child.getTag() != "Parameter" || !child.hasAttribute("type") || !child.hasAttribute("value")) continue;
+    const std::string type = child.getAttribute("type"), value = child.getAttribute("value");
+    bool ok = true;
+    try {
+      size_t used = 0;
+      if (type == "double" || type == "float") std::stod(value, &used);
+      else if (type == "int" || type == "long long" || type == "long") std::stoll(value, &used);
+      else continue;
+      ok = value.find_first_not_of(" \t", used) == std::string::npos;
+    } catch (...) {
+      ok = false;
+    }
+    if (!ok) throw DeckError(here, "value '" + value + "' is not " + (type == "int" ? "an integer" : "a number"));
+  }
 }
 
 }  // namespace
@@ -42,7 +71,13 @@ Deck read_deck(const std::string& file) {
   deck.folder = slash == std::string::npos ? "." : file.substr(0, slash);
   try {
     if (yaml) deck.params = Teuchos::getParametersFromYamlString(text);
-    else deck.params = Teuchos::getParametersFromXmlString(text);
+    else {
+      const Teuchos::XMLObject tree = Teuchos::StringInputSource(text).getObject();
+      check_xml_values(tree, "");
+      deck.params = Teuchos::rcp(new Teuchos::ParameterList(Teuchos::XMLParameterListReader().toParameterList(tree)));
+    }
+  } catch (const DeckError&) {
+    throw;
   } catch (const std::exception& e) {
     throw DeckError("", "cannot parse deck '" + file + "' as " + (yaml ? "YAML" : "XML") + ": " + e.what());
   }

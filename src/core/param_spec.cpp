@@ -59,13 +59,19 @@ std::string value_text(const Teuchos::ParameterEntry& e) {
   return os.str();
 }
 
-std::string format_bound(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
+std::string format_bound(double v) { return format_number(v); }
 
 }  // namespace
+
+std::string format_number(double v) {
+  for (int digits = 6; digits <= 17; ++digits) {
+    std::ostringstream os;
+    os.precision(digits);
+    os << v;
+    if (digits == 17 || std::stod(os.str()) == v) return os.str();
+  }
+  return std::to_string(v);
+}
 
 std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates) {
   std::string best;
@@ -243,9 +249,10 @@ void ComponentSpec::check(Teuchos::ParameterList& list, const std::string& path)
         } else throw wrong_type();
         if (!std::isfinite(v)) throw DeckError(ppath, "value " + shown + " is not a finite number");
         bool below = p.min_exclusive ? v <= p.min : v < p.min;
-        if (below || v > p.max) {
+        bool above = p.max_exclusive ? v >= p.max : v > p.max;
+        if (below || above) {
           std::string expected = std::string(p.min_exclusive ? "> " : ">= ") + format_bound(p.min);
-          if (std::isfinite(p.max)) expected += " and <= " + format_bound(p.max);
+          if (std::isfinite(p.max)) expected += std::string(p.max_exclusive ? " and < " : " and <= ") + format_bound(p.max);
           throw DeckError(ppath, "value " + shown + " is out of range (expected " + expected +
                                      (p.unit.empty() ? "" : ", in " + p.unit) + ")");
         }

@@ -24,6 +24,7 @@ struct ParamSpec {
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
   bool min_exclusive = false;  // e.g. moduli must be > 0, not >= 0
+  bool max_exclusive = false;
   std::vector<std::string> choices;  // for String parameters with a fixed vocabulary
 };
 
@@ -73,6 +74,9 @@ class ComponentSpec {
 std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates);
 // " (did you mean 'X'?)" or "".
 std::string did_you_mean_hint(const std::string& word, const std::vector<std::string>& candidates);
+
+// The shortest decimal text that reads back as exactly `v` (for messages and defaults).
+std::string format_number(double v);
 
 // Path join: "Materials" + "steel" -> "Materials/steel".
 inline std::string join_path(const std::string& a, const std::string& b) { return a.empty() ? b : a + "/" + b; }

@@ -3,6 +3,7 @@
 #include "core/errors.hpp"
 #include "discretization/discretization.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -36,10 +37,12 @@ class TextFile : public Discretization {
       for (char& ch : line)
         if (ch == ',') ch = ' ';  // accept comma-separated files too
       std::istringstream ls(line);
-      double x, y, z, v;
-      int b;
-      if (!(ls >> x >> y >> z >> b >> v))
-        throw DeckError(path_, file + ":" + std::to_string(line_no) + ": expected 'x y z block volume', got '" + line + "'");
+      double x, y, z, v, block_number;
+      std::string rest;
+      if (!(ls >> x >> y >> z >> block_number >> v) || (ls >> rest) || block_number != std::floor(block_number))
+        throw DeckError(path_, file + ":" + std::to_string(line_no) +
+                                   ": expected 'x y z block volume' (block an integer), got '" + line + "'");
+      const int b = static_cast<int>(block_number);
       if (!(v > 0)) throw DeckError(path_, file + ":" + std::to_string(line_no) + ": volume must be > 0");
       auto it = block_of_id.find(b);
       if (it == block_of_id.end()) it = block_of_id.emplace(b, -1).first;
