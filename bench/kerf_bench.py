@@ -53,7 +53,7 @@ RE_RECORDS = re.compile(r"kerf: wrote \S+ \((\d+) records?\)")
 RE_GNU_WALL = re.compile(r"Elapsed \(wall clock\) time \(h:mm:ss or m:ss\): ([0-9:.]+)")
 RE_GNU_RSS = re.compile(r"Maximum resident set size \(kbytes\): (\d+)")
 
-FIELDS = ["bench", "case", "repeat", "ranks", "points", "bonds", "bonds_per_point", "horizon_over_dx",
+FIELDS = ["bench", "case", "repeat", "attempt", "ranks", "points", "bonds", "bonds_per_point", "horizon_over_dx",
           "steps", "setup_s", "neighbor_s", "stepping_s", "force_s", "time_per_step_s",
           "rate_updates_per_s", "rate_per_rank", "bytes_per_bond", "rss_mb", "wall_s",
           "gnu_time_wall_s", "gnu_time_maxrss_mb", "dt_s", "stable_dt_s", "output_records",
@@ -179,11 +179,24 @@ def wait_for_quiet(max_wait_s, threshold=0.3):
 # Running kerf
 # ----------------------------------------------------------------------------------------------
 class Runner:
-    def __init__(self, kerf, tmp, mpirun, gnu_time, timeout, max_wait):
+    def __init__(self, kerf, tmp, mpirun, gnu_time, timeout, max_wait, retries):
         self.kerf, self.tmp, self.mpirun, self.gnu_time, self.timeout = kerf, tmp, mpirun, gnu_time, timeout
-        self.max_wait = max_wait
+        self.max_wait, self.retries = max_wait, retries
         self.count = 0
         self.log = open(os.path.join(tmp, "runs.log"), "w")
+
+    def runs(self, bench, case, deck_text, ranks=1, repeat=1, extra=None):
+        """run(), repeated (at most `retries` more times) while other processes kept more than
+        BUSY_LIMIT CPUs busy during the run; every attempt is returned (and goes into the CSV)."""
+        rows = []
+        for attempt in range(1, self.retries + 2):
+            row = self.run(bench, case, deck_text, ranks, repeat, extra)
+            row["attempt"] = attempt
+            rows.append(row)
+            busy = row.get("others_cpus_during", "")
+            if not row["ok"] or busy == "" or busy <= BUSY_LIMIT:
+                break
+        return rows
 
     def run(self, bench, case, deck_text, ranks=1, repeat=1, extra=None):
         self.count += 1
@@ -363,7 +376,7 @@ def bench_a(runner, cfg):
         for case, kw, _ in ANCHOR_CASES:
             for ranks in (1, cfg.np):
                 deck = make_deck(46, 3.015, steps=40, dt=1.0e-7, output=True, **kw)
-                rows.append(runner.run("a", case, deck, ranks=ranks, repeat=rep, extra={"horizon_over_dx": 3.015}))
+                rows.extend(runner.runs("a", case, deck, ranks=ranks, repeat=rep, extra={"horizon_over_dx": 3.015}))
     return rows
 
 
@@ -376,7 +389,7 @@ def bench_b(runner, cfg):
     for rep in range(1, cfg.repeat + 1):
         for n in scaling_sizes(cfg.quick):
             deck = make_deck(n, 3.015, steps=cfg.scaling_steps, dt=5.0e-8, output=False)
-            rows.append(runner.run("b", "n%d" % n, deck, ranks=1, repeat=rep, extra={"horizon_over_dx": 3.015}))
+            rows.extend(runner.runs("b", "n%d" % n, deck, ranks=1, repeat=rep, extra={"horizon_over_dx": 3.015}))
     return rows
 
 
@@ -385,7 +398,7 @@ def bench_c(runner, cfg):
     for rep in range(1, cfg.repeat + 1):
         for ratio in (2.015, 3.015, 4.015):
             deck = make_deck(31, ratio, steps=cfg.scaling_steps, dt=5.0e-8, output=False)
-            rows.append(runner.run("c", "ratio%.3f" % ratio, deck, ranks=1, repeat=rep,
+            rows.extend(runner.runs("c", "ratio%.3f" % ratio, deck, ranks=1, repeat=rep,
                                    extra={"horizon_over_dx": ratio}))
     return rows
 
@@ -396,7 +409,7 @@ def bench_d(runner, cfg):
     for rep in range(1, cfg.repeat + 1):
         for ranks in (1, cfg.np):
             deck = make_deck(n, 3.015, steps=1, dt=5.0e-8, output=False)
-            rows.append(runner.run("d", "n%d" % n, deck, ranks=ranks, repeat=rep, extra={"horizon_over_dx": 3.015}))
+            rows.extend(runner.runs("d", "n%d" % n, deck, ranks=ranks, repeat=rep, extra={"horizon_over_dx": 3.015}))
     return rows
 
 
@@ -461,14 +474,17 @@ def summary(cfg, results, started, finished, tmp):
              "(process start to exit, mpirun included). The machine's cores are shared: before each run "
              "the script waits (up to %.0f s) for other processes to use under 0.3 CPUs, and every CSV row "
              "records `others_cpus_during`, the CPUs other processes kept busy during that run (from "
-             "/proc/stat minus the run's own CPU time); rows with a large value are contaminated." % cfg.max_wait)
+             "/proc/stat minus the run's own CPU time); a run during which that exceeded 0.3 CPUs is rerun up to "
+             "%d more time(s), all attempts staying in the CSVs." % (cfg.max_wait, cfg.retries))
     L.append("")
     allrows = [r for rows in results.values() for r in rows if r["ok"] and r["others_cpus_during"] != ""]
     if allrows:
         worst = max(allrows, key=lambda r: r["others_cpus_during"])
-        L.append("Other processes during the runs: mean %s CPUs, worst %s CPUs (%s %s, %d rank(s))." % (
+        L.append("Other processes during the runs: mean %s CPUs, worst %s CPUs (%s %s, %d rank(s)); %d of %d runs "
+                 "above %.1f CPUs." % (
             f(sum(r["others_cpus_during"] for r in allrows) / len(allrows), 2), f(worst["others_cpus_during"], 2),
-            worst["bench"], worst["case"], worst["ranks"]))
+            worst["bench"], worst["case"], worst["ranks"],
+            sum(1 for r in allrows if r["others_cpus_during"] > BUSY_LIMIT), len(allrows), BUSY_LIMIT))
         L.append("")
         L.append("In the tables, `others (CPUs)` marked `*` means other processes kept more than %.1f CPUs busy "
                  "during that run, so its times are inflated." % BUSY_LIMIT)
@@ -532,11 +548,13 @@ def summary(cfg, results, started, finished, tmp):
                          f(anchor_np["rate_per_rank"] / PERIDIGM_RATE, 2), f(anchor["force_s"] / anchor_np["force_s"], 2),
                          cfg.np, f(100.0 * anchor["force_s"] / anchor_np["force_s"] / cfg.np, 0)))
         if anchor:
-            L.append("- Memory: %s bytes per bond (target <= %.0f); peak RSS %s MB (serial) vs Peridigm's %.0f MB, i.e. "
-                     "%s bytes of RSS per directed bond, everything included (Peridigm: %.0f)." % (
+            L.append("- Memory: %s bytes per bond beyond per-point data (target <= %.0f); peak RSS %s MB (serial) vs "
+                     "Peridigm's %.0f MB (%sx), i.e. %s bytes of peak RSS per directed bond, everything included "
+                     "(kerf's MB is 2^20 bytes; Peridigm's 412 MB over 11.0 M bonds is %.1f bytes per bond with "
+                     "2^20-byte MB, %.1f with 10^6)." % (
                          f(anchor["bytes_per_bond"], 1), TARGET_BYTES_PER_BOND, f(anchor["rss_mb"], 1), PERIDIGM_RSS_MB,
-                         f(anchor["rss_mb"] * 1048576.0 / anchor["bonds"], 1),
-                         PERIDIGM_RSS_MB * 1048576.0 / PERIDIGM_BONDS))
+                         f(anchor["rss_mb"] / PERIDIGM_RSS_MB, 2), f(anchor["rss_mb"] * 1048576.0 / anchor["bonds"], 1),
+                         PERIDIGM_RSS_MB * 1048576.0 / PERIDIGM_BONDS, PERIDIGM_RSS_MB * 1e6 / PERIDIGM_BONDS))
             L.append("- Whole run, serial: %s s vs Peridigm's %.0f s (%sx faster)%s." % (
                 f(float(anchor["wall_s"]), 2), PERIDIGM_WALL_S, f(PERIDIGM_WALL_S / float(anchor["wall_s"]), 2),
                 ("; GNU time: %s s wall, %s MB maximum RSS" % (f(anchor["gnu_time_wall_s"], 2),
@@ -666,6 +684,9 @@ def main():
     ap.add_argument("--np", type=int, default=2, help="ranks of the parallel runs (default 2)")
     ap.add_argument("--keep", action="store_true", help="keep the temporary deck/output folder")
     ap.add_argument("--timeout", type=int, default=1800, help="seconds per kerf run")
+    ap.add_argument("--retries", type=int, default=None,
+                    help="rerun a case up to this many more times when other processes kept more than "
+                         "0.3 CPUs busy during it (default 0 quick, 2 full)")
     ap.add_argument("--max-wait", type=float, default=None,
                     help="before each run, wait up to this many seconds for other processes to use < 0.3 CPUs "
                          "(default 20 quick, 90 full; 0 disables)")
@@ -688,7 +709,9 @@ def main():
         cfg.kerf, "quick" if cfg.quick else "full", outdir, tmp))
     if cfg.max_wait is None:
         cfg.max_wait = 20.0 if cfg.quick else 90.0
-    runner = Runner(cfg.kerf, tmp, cfg.mpirun, cfg.gnu_time, cfg.timeout, cfg.max_wait)
+    if cfg.retries is None:
+        cfg.retries = 0 if cfg.quick else 2
+    runner = Runner(cfg.kerf, tmp, cfg.mpirun, cfg.gnu_time, cfg.timeout, cfg.max_wait, cfg.retries)
     results = {}
     for b in only:
         sys.stderr.write("bench %s (%s)\n" % (b, NAMES[b]))

@@ -8,6 +8,8 @@ endif()
 # kerf-check: Kerf's own cases checked against analytic solutions and conservation laws.
 add_executable(kerf-check kerf/checks/kerf_check.cpp)
 target_link_libraries(kerf-check PRIVATE kerf_diff_lib)
+add_executable(make-hex-mesh kerf/checks/make_hex_mesh.cpp)
+target_link_libraries(make-hex-mesh PRIVATE Kerf::ExodusII)
 
 # Every case folder under peridigm/ (Peridigm's own cases, decks unmodified) and kerf/ (Kerf's
 # cases) is found by convention: each gold file NAME_gold.e is compared with the output NAME.e of
@@ -105,4 +107,47 @@ if(KERF_PVBATCH AND KERF_XVFB_RUN)
   set_tests_properties(paraview.parallel_run PROPERTIES PROCESSORS 2)
 else()
   message(STATUS "ParaView checks skipped: pvbatch or xvfb-run not found (scripts/test.sh installs paraview, python3-paraview and xvfb)")
+endif()
+
+# Discretization equivalence: the decks of each group in equivalence/ describe the same body in
+# different ways (generated grid, text file, Exodus mesh) and must give the same answer.
+file(GLOB KERF_EQUIVALENCE_GROUPS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/equivalence/*)
+foreach(dir ${KERF_EQUIVALENCE_GROUPS})
+  if(NOT IS_DIRECTORY ${dir})
+    continue()
+  endif()
+  get_filename_component(group ${dir} NAME)
+  file(GLOB decks ${dir}/*.yaml ${dir}/*.xml)
+  list(SORT decks)
+  add_test(NAME regression.equivalence.${group}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/equivalence/run_equivalence.sh $<TARGET_FILE:kerf> $<TARGET_FILE:kerf-diff>
+                   ${CMAKE_CURRENT_BINARY_DIR}/runs/equivalence/${group} ${CMAKE_CURRENT_SOURCE_DIR}/equivalence/equivalence.comp
+                   ${decks})
+  set_tests_properties(regression.equivalence.${group} PROPERTIES LABELS "regression" TIMEOUT 600)
+endforeach()
+
+# The comparator against a second, independent reading of the same files (ncdump, from Debian's
+# netcdf-bin) on three cases, one of them written by 2 ranks.
+find_program(KERF_NCDUMP ncdump)
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(KERF_NCDUMP AND Python3_FOUND)
+  set(P ${CMAKE_CURRENT_SOURCE_DIR}/peridigm)
+  foreach(spec
+      "WaveInBar|2|WaveInBar/WaveInBar.xml|WaveInBar/WaveInBar|DisplacementX;VelocityY;Force_DensityZ;Dilatation;Weighted_Volume"
+      "BondBreakingInitialVelocity|1|BondBreakingInitialVelocity/BondBreakingInitialVelocity.xml|BondBreakingInitialVelocity/BondBreakingInitialVelocity|DisplacementY;VelocityY;Damage;Dilatation"
+      "Body_Force_Explicit|1|Body_Force/Body_Force_Explicit.xml|Body_Force/Body_Force_Explicit|DisplacementZ;VelocityX;VelocityZ")
+    string(REPLACE "|" ";" parts "${spec}")
+    list(GET parts 0 name)
+    list(GET parts 1 np)
+    list(GET parts 2 deck)
+    list(GET parts 3 gold)
+    list(SUBLIST parts 4 -1 vars)
+    add_test(NAME regression.comparator_independent.${name}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kerf_diff/run_independent.sh $<TARGET_FILE:kerf> $<TARGET_FILE:kerf-diff>
+                     ${KERF_MPIEXEC} ${np} ${CMAKE_CURRENT_BINARY_DIR}/runs/independent/${name} ${P}/${deck} ${name}.e
+                     ${P}/${gold}_gold.e ${vars})
+    set_tests_properties(regression.comparator_independent.${name} PROPERTIES LABELS "regression" PROCESSORS ${np})
+  endforeach()
+else()
+  message(STATUS "Independent comparator check skipped: ncdump (netcdf-bin) or python3 not found")
 endif()

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs Kerf's Debian 12 build dependencies (only the missing ones), then configures and builds.
 # Usage: scripts/setup.sh [--no-build] [--debug] [--test-tools]
-#   --test-tools also installs what only the tests use (ParaView's pvpython and xvfb, to check
-#   that ParaView opens Kerf's files).
+#   --test-tools also installs what only the tests use: ParaView (pvbatch, python3-paraview),
+#   xvfb and Mesa to check that ParaView opens Kerf's files, and netCDF's ncdump for the
+#   comparator's independent cross-check.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
@@ -25,7 +26,7 @@ for a in "$@"; do
   case "$a" in
     --no-build) do_build=0 ;;
     --debug) build_type=Debug ;;
-    --test-tools) packages+=(paraview python3-paraview xvfb xauth libgl1-mesa-dri) ;;
+    --test-tools) packages+=(paraview python3-paraview xvfb xauth libgl1-mesa-dri netcdf-bin python3) ;;
     *) echo "setup: unknown option $a" >&2; exit 2 ;;
   esac
 done

@@ -11,6 +11,11 @@
 //   kerf-check field FILE VARIABLE EXPECTED TOL [ID ...]
 //       the element VARIABLE at the last record, at the given ids (all when none), is within TOL
 //       (relative) of EXPECTED.
+//   kerf-check global FILE VARIABLE RECORD EXPECTED TOL
+//       the global VARIABLE at RECORD (0 = first; -1 = last) is within TOL (relative) of EXPECTED.
+//   kerf-check nodal-max FILE VARIABLE XMIN XMAX BOUND
+//       |VARIABLE| (a nodal variable, e.g. DisplacementX) stays at or below BOUND at every record
+//       for every node with XMIN <= x <= XMAX.
 // Exit 0 when the expectation holds, 1 when it does not, 2 on bad input.
 #include "exodus_reader.hpp"
 
@@ -92,11 +97,47 @@ int field(const ExodusData& d, const std::string& name, double expected, double 
   return checked > 0 && worst <= tol ? 0 : 1;
 }
 
+int global(const ExodusData& d, const std::string& name, long record, double expected, double tol) {
+  const Variable* v = find(d.global, name);
+  if (!v || d.times.empty()) {
+    std::fprintf(stderr, "kerf-check: no global variable %s\n", name.c_str());
+    return 2;
+  }
+  const size_t r = record < 0 ? d.times.size() - 1 : static_cast<size_t>(record);
+  if (r >= d.times.size()) {
+    std::fprintf(stderr, "kerf-check: record %ld of %zu\n", record, d.times.size());
+    return 2;
+  }
+  const double value = v->values[r][0], diff = std::fabs(value - expected) / std::fabs(expected);
+  std::printf("global %s at record %zu: %.10e, expected %.10e, relative difference %.3e (tolerance %.1e)\n",
+              name.c_str(), r, value, expected, diff, tol);
+  return diff <= tol ? 0 : 1;
+}
+
+int nodal_max(const ExodusData& d, const std::string& name, double xmin, double xmax, double bound) {
+  const Variable* v = find(d.nodal, name);
+  if (!v || d.coordinates.empty()) {
+    std::fprintf(stderr, "kerf-check: no nodal variable %s\n", name.c_str());
+    return 2;
+  }
+  double worst = 0;
+  size_t nodes = 0;
+  for (size_t n = 0; n < d.node_ids.size(); ++n) {
+    const double x = d.coordinates[0][n];
+    if (x < xmin || x > xmax) continue;
+    ++nodes;
+    for (const auto& step : v->values) worst = std::max(worst, std::fabs(step[n]));
+  }
+  std::printf("nodal-max %s over %zu nodes in %g <= x <= %g: %.3e (bound %.1e)\n", name.c_str(), nodes, xmin, xmax,
+              worst, bound);
+  return nodes > 0 && worst <= bound ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: kerf-check oscillator|energy|field FILE ...\n");
+    std::fprintf(stderr, "usage: kerf-check oscillator|energy|field|global|nodal-max FILE ...\n");
     return 2;
   }
   const std::string what = argv[1];
@@ -116,6 +157,9 @@ int main(int argc, char** argv) {
     for (int k = 6; k < argc; ++k) ids.push_back(std::atoll(argv[k]));
     return field(d, argv[3], std::atof(argv[4]), std::atof(argv[5]), ids);
   }
+  if (what == "global" && argc == 7)
+    return global(d, argv[3], std::atol(argv[4]), std::atof(argv[5]), std::atof(argv[6]));
+  if (what == "nodal-max" && argc == 7) return nodal_max(d, argv[3], std::atof(argv[4]), std::atof(argv[5]), std::atof(argv[6]));
   std::fprintf(stderr, "kerf-check: bad arguments for '%s'\n", what.c_str());
   return 2;
 }
