@@ -711,6 +711,16 @@ def main():
         cfg.max_wait = 20.0 if cfg.quick else 90.0
     if cfg.retries is None:
         cfg.retries = 0 if cfg.quick else 2
+    try:
+        return run_all(cfg, only, started, outdir, tmp)
+    finally:
+        if cfg.keep:
+            sys.stderr.write("bench: kept %s (runs.log has every command and its stderr)\n" % tmp)
+        else:
+            shutil.rmtree(tmp, ignore_errors=True)
+
+
+def run_all(cfg, only, started, outdir, tmp):
     runner = Runner(cfg.kerf, tmp, cfg.mpirun, cfg.gnu_time, cfg.timeout, cfg.max_wait, cfg.retries)
     results = {}
     for b in only:
@@ -722,10 +732,6 @@ def main():
     with open(os.path.join(outdir, "summary.md"), "w") as fh:
         fh.write(text)
     runner.log.close()
-    if cfg.keep:
-        sys.stderr.write("bench: kept %s (runs.log has every command and its stderr)\n" % tmp)
-    else:
-        shutil.rmtree(tmp, ignore_errors=True)
     sys.stderr.write("bench: wrote %s (%.0f s)\n" % (os.path.join(outdir, "summary.md"),
                                                    (finished - started).total_seconds()))
     failed = sum(1 for rows in results.values() for r in rows if not r["ok"])
