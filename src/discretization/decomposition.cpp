@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <unordered_map>
 
 namespace kerf {
 
@@ -138,8 +137,7 @@ Decomposition decompose(const PointCloud& cloud, const std::vector<int>& owner, 
   Decomposition dec;
   dec.num_owned = static_cast<int>(keyed.size());
   dec.block_begin.assign(num_blocks + 1, 0);
-  std::unordered_map<long long, int> local_of;
-  local_of.reserve(keyed.size() * 2);
+  std::vector<int> local_of(n, -1);  // cloud index -> local id (every rank holds the whole cloud)
   for (const auto& k : keyed) {
     local_of[k.second] = static_cast<int>(dec.cloud_index.size());
     dec.cloud_index.push_back(k.second);
