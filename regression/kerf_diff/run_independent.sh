@@ -7,9 +7,5 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 kerf=$1 kerf_diff=$2 mpiexec=$3 ranks=$4 work=$5 deck=$6 out=$7 gold=$8
 shift 8
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 2
-if [ "$ranks" -gt 1 ]; then
-  "$mpiexec" --allow-run-as-root --oversubscribe -np "$ranks" "$kerf" "$deck" --quiet > run.log 2>&1
-else
-  "$kerf" "$deck" --quiet > run.log 2>&1
-fi || { echo "kerf failed:"; cat run.log; exit 1; }
+bash "$here/../run_kerf.sh" "$kerf" "$mpiexec" "$ranks" "$deck" run.log || exit 1
 exec python3 "$here/independent_check.py" "$kerf_diff" "$work/$out" "$gold" "$@"

@@ -6,9 +6,5 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 kerf=$1 mpiexec=$2 ranks=$3 work=$4 deck=$5 out=$6
 shift 6
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 2
-if [ "$ranks" -gt 1 ]; then
-  "$mpiexec" --allow-run-as-root --oversubscribe -np "$ranks" "$kerf" "$deck" --quiet > run.log 2>&1
-else
-  "$kerf" "$deck" --quiet > run.log 2>&1
-fi || { echo "kerf failed:"; cat run.log; exit 1; }
+bash "$here/../run_kerf.sh" "$kerf" "$mpiexec" "$ranks" "$deck" run.log || exit 1
 exec xvfb-run -a -s "-screen 0 1280x1024x24" pvbatch "$here/check_outputs.py" "$work/$out" "$@"

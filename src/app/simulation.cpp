@@ -55,6 +55,26 @@ std::unique_ptr<Base> make_plugin(const std::string& kind, const std::string& na
   return entry.make(params, path);
 }
 
+// A deck list of named models ("Materials", "Damage Models"): each sublist names its model type
+// under `type_key`; the models are made in deck order and recorded by their deck names.
+template <class Base>
+void make_named_models(Teuchos::ParameterList& list, const std::string& list_path, const std::string& kind,
+                       const std::string& type_key, std::vector<std::unique_ptr<Base>>& made,
+                       std::map<std::string, Base*>& by_name) {
+  for (auto it = list.begin(); it != list.end(); ++it) {
+    const std::string name = list.name(it);
+    const std::string path = join_path(list_path, name);
+    if (!list.isSublist(name)) throw DeckError(path, "expected a parameter list describing one " + kind);
+    Teuchos::ParameterList& params = list.sublist(name);
+    const std::string model = get_string(params, type_key, path);
+    std::string lookup_kind = type_key;  // "material model", "damage model" in messages
+    std::transform(lookup_kind.begin(), lookup_kind.end(), lookup_kind.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
+    made.push_back(make_plugin<Base>(lookup_kind, model, params, path, join_path(path, type_key)));
+    by_name[name] = made.back().get();
+  }
+}
+
 ComponentSpec top_level_spec() {
   return ComponentSpec("deck", "the top level of a Kerf/Peridigm input deck")
       .optional_bool("Verbose", false, "accepted for Peridigm decks")
@@ -129,33 +149,12 @@ void Simulation::build_models() {
   scene_->omega = InfluenceFunction(get_string(disc, "Influence Function", "Discretization"),
                                     "Discretization/Influence Function");
 
-  // Materials.
-  Teuchos::ParameterList& mats = p.sublist("Materials");
-  for (auto it = mats.begin(); it != mats.end(); ++it) {
-    const std::string name = mats.name(it);
-    const std::string path = join_path("Materials", name);
-    if (!mats.isSublist(name)) throw DeckError(path, "expected a parameter list describing one material");
-    Teuchos::ParameterList& m = mats.sublist(name);
-    const std::string model = get_string(m, "Material Model", path);
-    scene_->materials.push_back(make_plugin<Material>("material model", model, m, path, join_path(path, "Material Model")));
-    material_by_name_[name] = scene_->materials.back().get();
-  }
+  make_named_models<Material>(p.sublist("Materials"), "Materials", "material", "Material Model", scene_->materials,
+                              material_by_name_);
   if (material_by_name_.empty()) throw DeckError("Materials", "no material defined");
-
-  // Damage models.
-  if (p.isSublist("Damage Models")) {
-    Teuchos::ParameterList& dms = p.sublist("Damage Models");
-    for (auto it = dms.begin(); it != dms.end(); ++it) {
-      const std::string name = dms.name(it);
-      const std::string path = join_path("Damage Models", name);
-      if (!dms.isSublist(name)) throw DeckError(path, "expected a parameter list describing one damage model");
-      Teuchos::ParameterList& d = dms.sublist(name);
-      const std::string model = get_string(d, "Damage Model", path);
-      scene_->damage_models.push_back(
-          make_plugin<DamageModel>("damage model", model, d, path, join_path(path, "Damage Model")));
-      damage_by_name_[name] = scene_->damage_models.back().get();
-    }
-  }
+  if (p.isSublist("Damage Models"))
+    make_named_models<DamageModel>(p.sublist("Damage Models"), "Damage Models", "damage model", "Damage Model",
+                                   scene_->damage_models, damage_by_name_);
 
   // Blocks: names are checked against the materials now, against the mesh in build_scene.
   Teuchos::ParameterList& blocks = p.sublist("Blocks");

@@ -17,6 +17,28 @@
 
 namespace kerf {
 
+// Entries by name, sorted; the one lookup shared by the plugin registries and the output catalogue.
+template <class Entry>
+class NameTable {
+ public:
+  bool add(const std::string& name, Entry e) {
+    entries_[name] = std::move(e);
+    return true;
+  }
+  const Entry* find(const std::string& name) const {
+    auto it = entries_.find(name);
+    return it == entries_.end() ? nullptr : &it->second;
+  }
+  std::vector<std::string> names() const {
+    std::vector<std::string> n;
+    for (const auto& kv : entries_) n.push_back(kv.first);
+    return n;
+  }
+
+ private:
+  std::map<std::string, Entry> entries_;
+};
+
 template <class Base>
 class Registry {
  public:
@@ -30,23 +52,12 @@ class Registry {
     static Registry r;
     return r;
   }
-
-  bool add(const std::string& deck_name, Entry e) {
-    entries_[deck_name] = std::move(e);
-    return true;
-  }
-  const Entry* find(const std::string& deck_name) const {
-    auto it = entries_.find(deck_name);
-    return it == entries_.end() ? nullptr : &it->second;
-  }
-  std::vector<std::string> names() const {
-    std::vector<std::string> n;
-    for (const auto& kv : entries_) n.push_back(kv.first);
-    return n;
-  }
+  bool add(const std::string& deck_name, Entry e) { return table_.add(deck_name, std::move(e)); }
+  const Entry* find(const std::string& deck_name) const { return table_.find(deck_name); }
+  std::vector<std::string> names() const { return table_.names(); }
 
  private:
-  std::map<std::string, Entry> entries_;
+  NameTable<Entry> table_;
 };
 
 }  // namespace kerf

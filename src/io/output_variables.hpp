@@ -4,6 +4,7 @@
 // computed or stored for a variable nobody asked for) and how to fill its values on owned points.
 // A new output variable is one registration in a file of its own (KERF_REGISTER_OUTPUT).
 #include "core/field_store.hpp"
+#include "core/registry.hpp"
 #include "discretization/decomposition.hpp"
 
 #include <mpi.h>
@@ -42,22 +43,14 @@ class OutputCatalogue {
     return c;
   }
   bool add(OutputVariable v) {
-    std::string n = v.name;
-    vars_[n] = std::move(v);
-    return true;
+    const std::string name = v.name;
+    return table_.add(name, std::move(v));
   }
-  const OutputVariable* find(const std::string& name) const {
-    auto it = vars_.find(name);
-    return it == vars_.end() ? nullptr : &it->second;
-  }
-  std::vector<std::string> names() const {
-    std::vector<std::string> n;
-    for (const auto& kv : vars_) n.push_back(kv.first);
-    return n;
-  }
+  const OutputVariable* find(const std::string& name) const { return table_.find(name); }
+  std::vector<std::string> names() const { return table_.names(); }
 
  private:
-  std::map<std::string, OutputVariable> vars_;
+  NameTable<OutputVariable> table_;
 };
 
 }  // namespace kerf
