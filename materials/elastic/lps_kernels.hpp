@@ -4,7 +4,22 @@
 // `Omega` is a functor omega(zeta, horizon); `bond_damage` may be null (no damage model).
 #include <cmath>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace kerf::lps {
+
+// Two doubles, operated on element by element (GCC/Clang vector extension).
+typedef double v2d __attribute__((vector_size(16)));
+
+inline v2d sqrt2(v2d a) {
+#if defined(__SSE2__)
+  return reinterpret_cast<v2d>(_mm_sqrt_pd(reinterpret_cast<__m128d>(a)));
+#else
+  return v2d{std::sqrt(a[0]), std::sqrt(a[1])};
+#endif
+}
 
 // m_i = sum_j omega |xi|^2 V_j   (weighted volume, reference configuration, all bonds)
 template <class Omega>
@@ -48,7 +63,8 @@ void dilatation(int begin, int end, const int* offsets, const int* neighbors, co
 // Dilatation and force of each point in one visit of its bonds (the force state of i needs only
 // theta_i and m_i): a first loop over i's bonds computes theta_i and keeps each bond's deformed
 // vector, length and extension in `scratch` (6 doubles per bond, sized for the largest
-// neighborhood by the caller); a second loop forms the forces from them while they are in cache.
+// neighborhood by the caller); then the force states and the forces are formed from them while
+// they are in cache.
 // Arithmetic and order are those of Peridigm's elastic.cxx, so results agree bit for bit.
 //
 // Scalar force state t = (1-d) [ omega theta (3K/m - alpha/3) |xi| + (1-d) omega alpha e ],
@@ -72,9 +88,35 @@ void dilatation_and_force(int begin, int end, const int* offsets, const int* nei
       if (energy) energy[i] = 0.0;
       continue;
     }
-    // Loop 1: bond geometry and dilatation.
+    // Loop 1: bond geometry and dilatation, two bonds at a time so that the square roots and
+    // divisions run as packed SSE2 instructions (same IEEE results as the scalar ones); the sum
+    // stays in bond order.
+    const double mi = m[i], hi = horizon[i];
     double sum = 0.0;
-    for (int b = 0; b < count; ++b) {
+    int b = 0;
+    for (; b + 2 <= count; b += 2) {
+      const int j0 = nbr[b], j1 = nbr[b + 1];
+      const v2d dx = {x[3 * j0] - xi[0], x[3 * j1] - xi[0]};
+      const v2d dy = {x[3 * j0 + 1] - xi[1], x[3 * j1 + 1] - xi[1]};
+      const v2d dz = {x[3 * j0 + 2] - xi[2], x[3 * j1 + 2] - xi[2]};
+      const v2d ex = {y[3 * j0] - yi[0], y[3 * j1] - yi[0]};
+      const v2d ey = {y[3 * j0 + 1] - yi[1], y[3 * j1 + 1] - yi[1]};
+      const v2d ez = {y[3 * j0 + 2] - yi[2], y[3 * j1 + 2] - yi[2]};
+      const v2d zeta = sqrt2(dx * dx + dy * dy + dz * dz);
+      const v2d len = sqrt2(ex * ex + ey * ey + ez * ez);
+      const v2d e = len - zeta;
+      const v2d intact = dmg ? v2d{1.0 - dmg[b], 1.0 - dmg[b + 1]} : v2d{1.0, 1.0};
+      const v2d w = {omega(zeta[0], hi), omega(zeta[1], hi)};
+      const v2d vj = {volume[j0], volume[j1]};
+      const v2d term = 3.0 * w * intact * zeta * e * vj / mi;
+      sum += term[0];
+      sum += term[1];
+      for (int l = 0; l < 2; ++l) {
+        double* sb = scratch + 6 * (b + l);
+        sb[0] = zeta[l], sb[1] = e[l], sb[2] = len[l], sb[3] = ex[l], sb[4] = ey[l], sb[5] = ez[l];
+      }
+    }
+    for (; b < count; ++b) {
       const int j = nbr[b];
       const double dx = x[3 * j] - xi[0], dy = x[3 * j + 1] - xi[1], dz = x[3 * j + 2] - xi[2];
       const double zeta = std::sqrt(dx * dx + dy * dy + dz * dz);
@@ -82,25 +124,42 @@ void dilatation_and_force(int begin, int end, const int* offsets, const int* nei
       const double len = std::sqrt(ex * ex + ey * ey + ez * ez);
       const double e = len - zeta;
       const double intact = dmg ? 1.0 - dmg[b] : 1.0;
-      const double w = omega(zeta, horizon[i]);
-      sum += 3.0 * w * intact * zeta * e * volume[j] / m[i];
+      const double w = omega(zeta, hi);
+      sum += 3.0 * w * intact * zeta * e * volume[j] / mi;
       double* sb = scratch + 6 * b;
       sb[0] = zeta, sb[1] = e, sb[2] = len, sb[3] = ex, sb[4] = ey, sb[5] = ez;
     }
     theta[i] = sum;
     // Loop 2: forces.
-    const double alpha = 15.0 * shear / m[i];
-    const double c_theta = sum * (3.0 * bulk / m[i] - alpha / 3.0);
+    const double alpha = 15.0 * shear / mi;
+    const double c_theta = sum * (3.0 * bulk / mi - alpha / 3.0);
     const double vi = volume[i];
+    // The scalar force state over the deformed length, t / |y|, two bonds at a time (packed
+    // division); it replaces the length in the scratch slot.
+    for (int p = 0; p + 2 <= count; p += 2) {
+      double* s0 = scratch + 6 * p;
+      double* s1 = s0 + 6;
+      const v2d zeta = {s0[0], s1[0]}, e = {s0[1], s1[1]}, len = {s0[2], s1[2]};
+      const v2d w = {omega(zeta[0], hi), omega(zeta[1], hi)};
+      const v2d intact = dmg ? v2d{1.0 - dmg[p], 1.0 - dmg[p + 1]} : v2d{1.0, 1.0};
+      const v2d t = intact * (w * c_theta * zeta + intact * w * alpha * e);
+      const v2d safe_len = {len[0] > 0.0 ? len[0] : 1.0, len[1] > 0.0 ? len[1] : 1.0};
+      const v2d ratio = t / safe_len;
+      s0[2] = len[0] > 0.0 ? ratio[0] : 0.0;
+      s1[2] = len[1] > 0.0 ? ratio[1] : 0.0;
+    }
+    if (count % 2) {
+      double* sb = scratch + 6 * (count - 1);
+      const double w = omega(sb[0], hi);
+      const double intact = dmg ? 1.0 - dmg[count - 1] : 1.0;
+      const double t = intact * (w * c_theta * sb[0] + intact * w * alpha * sb[1]);
+      sb[2] = sb[2] > 0.0 ? t / sb[2] : 0.0;
+    }
     double deviatoric = 0;
     for (int b = 0; b < count; ++b) {
       const int j = nbr[b];
       const double* sb = scratch + 6 * b;
-      const double zeta = sb[0], e = sb[1], len = sb[2];
-      const double w = omega(zeta, horizon[i]);
-      const double intact = dmg ? 1.0 - dmg[b] : 1.0;
-      const double t = intact * (w * c_theta * zeta + intact * w * alpha * e);
-      const double s = len > 0.0 ? t / len : 0.0;
+      const double s = sb[2];
       const double bx = s * sb[3], by = s * sb[4], bz = s * sb[5];
       const double vj = volume[j];
       force_density[3 * i] += bx * vj;
@@ -110,8 +169,10 @@ void dilatation_and_force(int begin, int end, const int* offsets, const int* nei
       force_density[3 * j + 1] -= by * vi;
       force_density[3 * j + 2] -= bz * vi;
       if (energy) {
+        const double zeta = sb[0], e = sb[1];
+        const double intact = dmg ? 1.0 - dmg[b] : 1.0;
         const double ed = e - sum * zeta / 3.0;
-        deviatoric += intact * w * ed * ed * vj;
+        deviatoric += intact * omega(zeta, hi) * ed * ed * vj;
       }
     }
     if (energy) energy[i] = (0.5 * bulk * sum * sum + 0.5 * alpha * deviatoric) * vi;
