@@ -506,8 +506,9 @@ def summary(cfg, results, started, finished, tmp):
         L.append("")
         L.append("Peridigm 1.5 (serial, same scene, LPS + Critical Stretch): %.3g updates/s per core, "
                  "whole run %.0f s, peak RSS %.0f MB. Kerf target: >= %.0fx the rate (%.3g per core), <= %.0f bytes "
-                 "per bond. %d repeat(s) per case; each line is the fastest repeat (smallest internal-force time); "
-                 "the per-core column also gives the median and range over the repeats." % (
+                 "per bond. %d repeat(s) per case, plus the reruns of runs disturbed by other processes; each line is "
+                 "the fastest run (smallest internal-force time); the per-core column also gives the median and range "
+                 "over all runs of the case." % (
                      PERIDIGM_RATE, PERIDIGM_WALL_S, PERIDIGM_RSS_MB, TARGET_FACTOR, TARGET_FACTOR * PERIDIGM_RATE,
                      TARGET_BYTES_PER_BOND, cfg.repeat))
         L.append("")
@@ -577,7 +578,7 @@ def summary(cfg, results, started, finished, tmp):
         rows = [m for _, m, _ in picked if m]
         L.append("## b. Cost growth with points (delta = 3.015 dx, %d Verlet steps, serial, no output)" % cfg.scaling_steps)
         L.append("")
-        L.append("Fastest of %d repeat(s) per box (smallest time stepping)." % cfg.repeat)
+        L.append("Fastest of %d repeat(s) (and reruns) per box (smallest time stepping)." % cfg.repeat)
         L.append("")
         L.append("| box | points | bonds | bonds/point | time/step (s) | force (s) | search (s) | setup (s) | "
                  "rate (updates/s) | RSS (MB) | others (CPUs) |")
@@ -617,7 +618,7 @@ def summary(cfg, results, started, finished, tmp):
         rows = [m for _, m, _ in picked if m]
         L.append("## c. Cost growth with delta/dx (31^3 = 29,791 points, %d Verlet steps, serial, no output)" % cfg.scaling_steps)
         L.append("")
-        L.append("Fastest of %d repeat(s) per horizon (smallest time stepping)." % cfg.repeat)
+        L.append("Fastest of %d repeat(s) (and reruns) per horizon (smallest time stepping)." % cfg.repeat)
         L.append("")
         L.append("| delta/dx | bonds | bonds/point | time/step (s) | force (s) | search (s) | rate (updates/s) | "
                  "bytes/bond | RSS (MB) | others (CPUs) |")
@@ -645,7 +646,7 @@ def summary(cfg, results, started, finished, tmp):
         picked = best_per_case(results["d"], "neighbor_s")
         L.append("## d. Neighbor search on a large box (delta = 3.015 dx, one Verlet step)")
         L.append("")
-        L.append("Fastest of %d repeat(s) (smallest partition + neighbor search time)." % cfg.repeat)
+        L.append("Fastest of %d repeat(s) (and reruns) (smallest partition + neighbor search time)." % cfg.repeat)
         L.append("")
         L.append("| box | ranks | points | bonds | partition + neighbor search (s) | setup (s) | RSS (MB) | wall (s) | others (CPUs) |")
         L.append("|---|---|---|---|---|---|---|---|---|")
