@@ -79,7 +79,16 @@ Deck read_deck(const std::string& file) {
   } catch (const DeckError&) {
     throw;
   } catch (const std::exception& e) {
-    throw DeckError("", "cannot parse deck '" + file + "' as " + (yaml ? "YAML" : "XML") + ": " + e.what());
+    // Teuchos' messages carry its own source locations and "Throw ..." lines: keep the rest,
+    // which says what went wrong and where in the deck.
+    std::istringstream lines(e.what());
+    std::string line, why;
+    while (std::getline(lines, line)) {
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      if (line.find("packages/") != std::string::npos || line.rfind("Throw ", 0) == 0) continue;
+      why += (why.empty() ? "" : "; ") + line;
+    }
+    throw DeckError("", "cannot parse deck '" + file + "' as " + (yaml ? "YAML" : "XML") + ": " + why);
   }
   // YAML decks wrap everything in a top-level "Peridigm:" map.
   for (const char* wrapper : {"Peridigm", "Kerf"}) {
