@@ -16,6 +16,8 @@ using kerf::PointCloud;
 
 namespace {
 
+using kerf_test::grid_params;
+
 std::unique_ptr<Discretization> make(const std::string& type, const Teuchos::ParameterList& p) {
   const auto* e = kerf::Registry<Discretization>::instance().find(type);
   if (!e) throw std::logic_error("no discretization " + type);
@@ -39,23 +41,6 @@ PointCloud load_text(const kerf_test::TempDir& dir, const std::string& text) {
   return make("Text File", p)->load(deck_in(dir.path()));
 }
 
-Teuchos::ParameterList grid_params(double ox, double oy, double oz, double lx, double ly, double lz, int nx, int ny,
-                                   int nz) {
-  Teuchos::ParameterList p;
-  p.set("Type", std::string("PdQuickGrid"));
-  Teuchos::ParameterList& b = p.sublist("TensorProduct3DMeshGenerator");
-  b.set("Type", std::string("PdQuickGrid"));
-  b.set("X Origin", ox);
-  b.set("Y Origin", oy);
-  b.set("Z Origin", oz);
-  b.set("X Length", lx);
-  b.set("Y Length", ly);
-  b.set("Z Length", lz);
-  b.set("Number Points X", nx);
-  b.set("Number Points Y", ny);
-  b.set("Number Points Z", nz);
-  return p;
-}
 
 }  // namespace
 

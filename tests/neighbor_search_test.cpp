@@ -5,6 +5,7 @@
 #include "discretization/bond_filters.hpp"
 #include "discretization/decomposition.hpp"
 #include "discretization/discretization.hpp"
+#include "test_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -38,18 +39,7 @@ PointCloud cloud_of(const std::vector<std::array<double, 3>>& pts, std::vector<i
 
 // PdQuickGrid through the registry: nx x ny x nz cells of the given lengths, origin 0.
 PointCloud quick_grid(int nx, int ny, int nz, double lx, double ly, double lz) {
-  Teuchos::ParameterList p;
-  p.set("Type", std::string("PdQuickGrid"));
-  Teuchos::ParameterList& b = p.sublist("TensorProduct3DMeshGenerator");
-  b.set("X Origin", 0.0);
-  b.set("Y Origin", 0.0);
-  b.set("Z Origin", 0.0);
-  b.set("X Length", lx);
-  b.set("Y Length", ly);
-  b.set("Z Length", lz);
-  b.set("Number Points X", nx);
-  b.set("Number Points Y", ny);
-  b.set("Number Points Z", nz);
+  const Teuchos::ParameterList p = kerf_test::grid_params(0.0, 0.0, 0.0, lx, ly, lz, nx, ny, nz);
   const auto* e = kerf::Registry<kerf::Discretization>::instance().find("PdQuickGrid");
   EXPECT_NE(e, nullptr);
   return e->make(p, "Discretization")->load(kerf::Deck{});

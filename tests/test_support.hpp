@@ -49,4 +49,23 @@ std::string replace_once(const std::string& text, const std::string& from, const
 std::string valid_yaml_deck(const std::string& outname);
 std::string valid_xml_deck(const std::string& outname);
 
+// The parameters of a PdQuickGrid Discretization list: a box of nx x ny x nz cells.
+inline Teuchos::ParameterList grid_params(double ox, double oy, double oz, double lx, double ly, double lz, int nx,
+                                          int ny, int nz) {
+  Teuchos::ParameterList p;
+  p.set("Type", std::string("PdQuickGrid"));
+  Teuchos::ParameterList& b = p.sublist("TensorProduct3DMeshGenerator");
+  b.set("Type", std::string("PdQuickGrid"));
+  b.set("X Origin", ox);
+  b.set("Y Origin", oy);
+  b.set("Z Origin", oz);
+  b.set("X Length", lx);
+  b.set("Y Length", ly);
+  b.set("Z Length", lz);
+  b.set("Number Points X", nx);
+  b.set("Number Points Y", ny);
+  b.set("Number Points Z", nz);
+  return p;
+}
+
 }  // namespace kerf_test
