@@ -8,7 +8,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
+#include <stdexcept>
 
 namespace kerf {
 
@@ -150,20 +152,38 @@ Decomposition decompose(const PointCloud& cloud, const std::vector<int>& owner, 
   KdTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
   if (!cloud.on_lattice || rules.spherical_on_lattice) tree.buildIndex();
   std::vector<size_t> found;
-  std::vector<long long> bond_cloud;  // neighbors as cloud indices, CSR by dec.bonds.offsets
+  // Neighbors are first stored as cloud indices, then renumbered in place to local ids (no
+  // second bond-sized array: at a million points that is hundreds of megabytes).
+  if (n > static_cast<size_t>(std::numeric_limits<int>::max()))
+    throw std::runtime_error("more than 2^31 points: neighbor ids are 32-bit");
+  std::vector<int>& bond_cloud = dec.bonds.neighbors;
   dec.bonds.offsets.assign(1, 0);
   const bool box = cloud.on_lattice && !rules.spherical_on_lattice;
+  auto candidates = [&](long long ci, std::vector<size_t>& out) {
+    const double h = (*rules.horizon)[ci];
+    out.clear();
+    if (box) lattice_box(cloud.lattice, ci, h, out);
+    else {
+      WithinRadius result{h * h * (1 + 1e-12), out};
+      tree.findNeighbors(result, &cloud.x[3 * ci], nanoflann::SearchParams());
+    }
+  };
+  // Reserve the bond list once, from a sample of neighborhoods spread over the owned points, so
+  // that it is not regrown (and over-allocated) by doubling.
+  if (dec.num_owned > 0) {
+    const int samples = std::min(dec.num_owned, 64);
+    size_t sampled = 0;
+    for (int k = 0; k < samples; ++k) {
+      candidates(dec.cloud_index[static_cast<size_t>(k) * dec.num_owned / samples], found);
+      sampled += found.size();
+    }
+    bond_cloud.reserve(static_cast<size_t>(1.05 * sampled / samples * dec.num_owned));
+  }
   for (int i = 0; i < dec.num_owned; ++i) {
     const long long ci = dec.cloud_index[i];
     const double* xi = &cloud.x[3 * ci];
     const double h = (*rules.horizon)[ci];
-    found.clear();
-    if (box) lattice_box(cloud.lattice, ci, h, found);
-    else {
-      WithinRadius result{h * h * (1 + 1e-12), found};
-      tree.findNeighbors(result, xi, nanoflann::SearchParams());
-    }
-    std::sort(found.begin(), found.end());
+    candidates(ci, found);  // any order: the list is sorted by local id at the end
     for (size_t cj : found) {
       if (static_cast<long long>(cj) == ci) continue;
       const double* xj = &cloud.x[3 * cj];
@@ -175,14 +195,17 @@ Decomposition decompose(const PointCloud& cloud, const std::vector<int>& owner, 
       if (rules.filters)
         for (const auto& f : *rules.filters) cut = cut || f->cuts(xi, xj);
       if (cut) continue;
-      bond_cloud.push_back(static_cast<long long>(cj));
+      bond_cloud.push_back(static_cast<int>(cj));
     }
+    if (bond_cloud.size() > static_cast<size_t>(std::numeric_limits<int>::max()))
+      throw std::runtime_error("more than 2^31 bonds on one rank: run with more ranks");
     dec.bonds.offsets.push_back(static_cast<int>(bond_cloud.size()));
   }
+  bond_cloud.shrink_to_fit();
 
   // Ghosts: neighbors owned elsewhere, numbered after the owned points in cloud order.
   std::vector<long long> ghosts;
-  for (long long cj : bond_cloud)
+  for (int cj : bond_cloud)
     if (owner[cj] != rank) ghosts.push_back(cj);
   std::sort(ghosts.begin(), ghosts.end());
   ghosts.erase(std::unique(ghosts.begin(), ghosts.end()), ghosts.end());
@@ -192,8 +215,7 @@ Decomposition decompose(const PointCloud& cloud, const std::vector<int>& owner, 
   }
   dec.num_local = static_cast<int>(dec.cloud_index.size());
 
-  dec.bonds.neighbors.resize(bond_cloud.size());
-  for (size_t b = 0; b < bond_cloud.size(); ++b) dec.bonds.neighbors[b] = local_of[bond_cloud[b]];
+  for (int& j : bond_cloud) j = local_of[j];
   // Neighbors in increasing local order: the inner loops then walk memory forward.
   for (int i = 0; i < dec.num_owned; ++i)
     std::sort(dec.bonds.neighbors.begin() + dec.bonds.offsets[i], dec.bonds.neighbors.begin() + dec.bonds.offsets[i + 1]);

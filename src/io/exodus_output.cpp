@@ -126,6 +126,14 @@ void ExodusOutput::write(int step, double time, const OutputContext& ctx, bool f
   }
   MPI_Gatherv(ids.data(), owned, MPI_LONG_LONG, all_ids.data(), counts.data(), displs.data(), MPI_LONG_LONG, 0, comm_);
 
+  // Where each gathered value goes in the file: the same for every record while the partition
+  // stays, so the id lookups are done once.
+  if (rank_ == 0 && gathered_ids_ != all_ids) {
+    gathered_ids_ = all_ids;
+    gathered_position_.resize(num_points_);
+    for (size_t k = 0; k < num_points_; ++k) gathered_position_[k] = position_of_id_.at(all_ids[k]);
+  }
+  const std::vector<int>& file_position = gathered_position_;
   if (rank_ == 0) {
     ++records_;
     check(ex_put_time(exo_, records_, &time), "writing a time to", file_);
@@ -149,7 +157,7 @@ void ExodusOutput::write(int step, double time, const OutputContext& ctx, bool f
       MPI_Gatherv(component.data(), owned, MPI_DOUBLE, gathered.data(), counts.data(), displs.data(), MPI_DOUBLE, 0,
                   comm_);
       if (rank_ != 0) continue;
-      for (size_t k = 0; k < num_points_; ++k) in_file[position_of_id_[all_ids[k]]] = gathered[k];
+      for (size_t k = 0; k < num_points_; ++k) in_file[file_position[k]] = gathered[k];
       if (v->kind == OutputVariable::Kind::Nodal) {
         check(ex_put_var(exo_, records_, EX_NODAL, ++nodal_index, 1, static_cast<int64_t>(num_points_), in_file.data()),
               "writing " + v->name + " to", file_);

@@ -42,6 +42,8 @@ class ExodusOutput {
   int records_ = 0;
   int last_step_ = -1;
   std::map<long long, int> position_of_id_;  // rank 0: global id -> index in the file
+  std::vector<long long> gathered_ids_;      // rank 0: ids in gather order at the last record
+  std::vector<int> gathered_position_;       // rank 0: file index of each gathered value
   std::vector<int> block_ids_, block_counts_;
   size_t num_points_ = 0;
   int num_nodal_ = 0, num_element_ = 0, num_global_ = 0;
