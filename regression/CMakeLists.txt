@@ -151,3 +151,9 @@ if(KERF_NCDUMP AND Python3_FOUND)
 else()
   message(STATUS "Independent comparator check skipped: ncdump (netcdf-bin) or python3 not found")
 endif()
+
+# Clean interruption: SIGINT finishes and writes the current step, exit code 4.
+add_test(NAME regression.interrupt
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_interrupt.sh $<TARGET_FILE:kerf> $<TARGET_FILE:kerf-diff>
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/interrupt ${CMAKE_CURRENT_SOURCE_DIR}/long_ring.yaml expanding_ring.e)
+set_tests_properties(regression.interrupt PROPERTIES LABELS "regression" TIMEOUT 120)

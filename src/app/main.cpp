@@ -1,9 +1,11 @@
 // kerf: the command line.
 //   kerf DECK [--quiet] [--check] [--output-dir DIR]
 //   kerf --help | --parameters NAME | --version
-// Exit codes: 0 success, 2 bad deck or unsupported feature, 3 run failure.
+// Exit codes: 0 success, 2 bad deck or unsupported feature, 3 run failure, 4 interrupted
+// (SIGINT/SIGTERM: the current step is finished and written first).
 #include "app/simulation.hpp"
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
 
 #include <Tpetra_Core.hpp>
 
@@ -86,7 +88,12 @@ int main(int argc, char** argv) {
       say("kerf: " + deck_file + " is valid\n");
       return 0;
     }
+    kerf::install_interrupt_handlers();
     sim.run();
+  } catch (const kerf::Interrupted& e) {
+    if (rank == 0)
+      std::fprintf(stderr, "kerf: %s. Resuming a run is not supported yet: rerun the deck to continue.\n", e.what());
+    return 4;
   } catch (const kerf::DeckError& e) {
     if (rank == 0) std::fprintf(stderr, "kerf: error in %s: %s\n", deck_file.c_str(), e.what());
     return 2;

@@ -1,5 +1,6 @@
 // `Verlet`: explicit central-difference (velocity Verlet) integration, Peridigm's step counting.
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
 #include "io/progress.hpp"
 #include "solvers/solver.hpp"
 
@@ -75,6 +76,19 @@ class Verlet : public Solver {
       if (step % 64 == 0 || step == nsteps || rc.output_due(global_step)) check_finite(s, step, t_new, dt, stable);
       rc.write_outputs(global_step, t_new);
       progress.update(step, t_new);
+      // A signal may reach the ranks at different steps: they agree on it every 16 steps (every
+      // step when serial), then write the completed step and stop together.
+      if (s.num_ranks == 1 || step % 16 == 0 || step == nsteps) {
+        int mine = interrupt_requested(), any = 0;
+        MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, s.comm);
+        if (any) {
+          check_finite(s, step, t_new, dt, stable);
+          rc.write_outputs(global_step, t_new, true);
+          progress.finish();
+          throw Interrupted("interrupted after step " + std::to_string(step) + " of " + std::to_string(nsteps) +
+                            " (time " + fmt(t_new) + " s); every output holds the state up to that step");
+        }
+      }
     }
     rc.steps_taken += nsteps;
     rc.first_step += static_cast<int>(nsteps);
