@@ -406,8 +406,12 @@ void Simulation::build_scene() {
 
   // Fields: the core's, then each model's, then what the outputs ask for.
   FieldStore& f = s.fields;
-  for (const auto* name : {&field::coordinates, &field::volume, &field::current_position, &field::force_density})
-    f.declare({*name, (*name == field::volume) ? 1 : 3});
+  // Reference data (coordinates, volumes) is set for ghosts from the cloud once; y is imported
+  // before every force evaluation and the force density summed back from ghosts after it.
+  f.declare({field::coordinates, 3});
+  f.declare({field::volume, 1});
+  f.declare({field::current_position, 3, /*halo=*/true});
+  f.declare({field::force_density, 3, /*halo=*/false, /*sum_ghosts=*/true});
   for (const auto* name : {&field::displacement, &field::velocity, &field::acceleration}) f.declare({*name, 3});
   f.declare({field::horizon, 1});
   f.declare({field::density, 1});
@@ -431,6 +435,10 @@ void Simulation::build_scene() {
         if (!f.has(r)) throw DeckError("Output Variables/" + v->name, "no model of this deck computes " + v->name);
     }
   f.allocate(s.dec.num_local);
+  for (const auto& name : f.names()) {
+    if (f.spec(name).halo) s.halo_fields.push_back(name);
+    if (f.spec(name).sum_ghosts) s.summed_fields.push_back(name);
+  }
   f.allocate_bonds(s.dec.bonds.num_bonds());
 
   double* x = f.get(field::coordinates);

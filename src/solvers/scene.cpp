@@ -41,14 +41,18 @@ void Scene::set_current_position() {
 }
 
 void Scene::evaluate_internal_force(double dt) {
-  if (halo) halo->import(fields.get(field::current_position), 3);
+  if (halo)
+    for (const auto& name : halo_fields) halo->import(fields.get(name), fields.spec(name).components);
   if (has_damage)
     for (auto& b : blocks)
       if (b.damage) b.damage->update_bond_damage(context(b, dt));
-  double* f = fields.get(field::force_density);
-  std::fill(f, f + 3 * static_cast<size_t>(dec.num_local), 0.0);
+  for (const auto& name : summed_fields) {
+    double* a = fields.get(name);
+    std::fill(a, a + fields.spec(name).components * static_cast<size_t>(dec.num_local), 0.0);
+  }
   for (auto& b : blocks) b.material->compute_force(context(b, dt));
-  if (halo) halo->sum_into_owners(f, 3);
+  if (halo)
+    for (const auto& name : summed_fields) halo->sum_into_owners(fields.get(name), fields.spec(name).components);
 }
 
 void Scene::compute_acceleration(double t) {

@@ -35,6 +35,9 @@ class Scene {
   std::vector<long long> local_ids;  // 1-based global ids of the local points
   FieldStore fields;
   std::unique_ptr<Halo> halo;
+  // Fields that kernels read on ghosts (imported before each force evaluation) and fields they
+  // accumulate on ghosts (zeroed before, summed into the owners after): from the field specs.
+  std::vector<std::string> halo_fields, summed_fields;
   InfluenceFunction omega;
   std::vector<SceneBlock> blocks;
   std::vector<std::unique_ptr<Material>> materials;
@@ -52,8 +55,9 @@ class Scene {
   void initialize_models();
   // y = x + u on owned points.
   void set_current_position();
-  // Imports y (owned, set by the solver) to ghosts, updates damage, then computes the internal
-  // force density on owned points (ghost contributions summed in).
+  // Imports the halo fields (y, set by the solver on owned points, and whatever models declared),
+  // updates damage, then computes the internal force density on owned points (the accumulated
+  // fields' ghost contributions summed in).
   void evaluate_internal_force(double dt);
   // a = (f + b) / rho on owned points, with body forces at time t.
   void compute_acceleration(double t);
