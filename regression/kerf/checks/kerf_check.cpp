@@ -8,9 +8,9 @@
 //       amplitude, must be below TOL.
 //   kerf-check energy FILE TOL
 //       Global_Kinetic_Energy + Global_Strain_Energy stays within TOL (relative) of its first value.
-//   kerf-check field FILE VARIABLE EXPECTED TOL [ID ...]
-//       the element VARIABLE at the last record, at the given ids (all when none), is within TOL
-//       (relative) of EXPECTED.
+//   kerf-check field FILE VARIABLE EXPECTED TOL [ID ... | block=B]
+//       the element VARIABLE at the last record, at the given ids (all when none; every element
+//       of Exodus block B with block=B), is within TOL (relative) of EXPECTED.
 //   kerf-check global FILE VARIABLE RECORD EXPECTED TOL
 //       the global VARIABLE at RECORD (0 = first; -1 = last) is within TOL (relative) of EXPECTED.
 //   kerf-check nodal-max FILE VARIABLE XMIN XMAX BOUND
@@ -78,7 +78,7 @@ int energy(const ExodusData& d, double tol) {
   return worst <= tol ? 0 : 1;
 }
 
-int field(const ExodusData& d, const std::string& name, double expected, double tol, const std::vector<int64_t>& ids) {
+int field(const ExodusData& d, const std::string& name, double expected, double tol, std::vector<int64_t> ids) {
   const Variable* v = find(d.element, name);
   if (!v || d.times.empty()) {
     std::fprintf(stderr, "kerf-check: no element variable %s\n", name.c_str());
@@ -154,7 +154,28 @@ int main(int argc, char** argv) {
   if (what == "energy" && argc == 4) return energy(d, std::atof(argv[3]));
   if (what == "field" && argc >= 6) {
     std::vector<int64_t> ids;
-    for (int k = 6; k < argc; ++k) ids.push_back(std::atoll(argv[k]));
+    for (int k = 6; k < argc; ++k) {
+      const std::string a = argv[k];
+      if (a.rfind("block=", 0) == 0) {
+        // Every element of one Exodus block, by position in the element order.
+        const int64_t wanted = std::atoll(a.c_str() + 6);
+        size_t first = 0;
+        bool found = false;
+        for (const auto& b : d.blocks) {
+          if (b.id == wanted) {
+            for (int64_t e = 0; e < b.num_elements; ++e) ids.push_back(d.element_ids[first + e]);
+            found = true;
+          }
+          first += b.num_elements;
+        }
+        if (!found) {
+          std::fprintf(stderr, "kerf-check: no element block %lld\n", (long long)wanted);
+          return 2;
+        }
+      } else {
+        ids.push_back(std::atoll(argv[k]));
+      }
+    }
     return field(d, argv[3], std::atof(argv[4]), std::atof(argv[5]), ids);
   }
   if (what == "global" && argc == 7)
