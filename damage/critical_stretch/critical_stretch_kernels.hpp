@@ -8,14 +8,29 @@ namespace kerf::critical_stretch {
 
 inline void break_bonds(int begin, int end, const int* offsets, const int* neighbors, const double* x,
                         const double* y, double critical_stretch, float* bond_damage) {
+  // Two bonds at a time (GCC/Clang vector extension: packed SSE2 arithmetic, same IEEE results).
+  typedef double v2d __attribute__((vector_size(16)));
   const double limit = (1.0 + critical_stretch) * (1.0 + critical_stretch);
   for (int i = begin; i < end; ++i) {
-    const double* xi = x + 3 * i;
-    const double* yi = y + 3 * i;
-    for (int b = offsets[i]; b < offsets[i + 1]; ++b) {
+    const double xi0 = x[3 * i], xi1 = x[3 * i + 1], xi2 = x[3 * i + 2];
+    const double yi0 = y[3 * i], yi1 = y[3 * i + 1], yi2 = y[3 * i + 2];
+    int b = offsets[i];
+    const int last = offsets[i + 1];
+    for (; b + 2 <= last; b += 2) {
+      const int j0 = neighbors[b], j1 = neighbors[b + 1];
+      const v2d dx = {x[3 * j0] - xi0, x[3 * j1] - xi0}, dy = {x[3 * j0 + 1] - xi1, x[3 * j1 + 1] - xi1},
+                dz = {x[3 * j0 + 2] - xi2, x[3 * j1 + 2] - xi2};
+      const v2d ex = {y[3 * j0] - yi0, y[3 * j1] - yi0}, ey = {y[3 * j0 + 1] - yi1, y[3 * j1 + 1] - yi1},
+                ez = {y[3 * j0 + 2] - yi2, y[3 * j1 + 2] - yi2};
+      const v2d len2 = ex * ex + ey * ey + ez * ez, zeta2 = dx * dx + dy * dy + dz * dz;
+      const v2d over = limit * zeta2;
+      if (len2[0] > over[0]) bond_damage[b] = 1.0f;
+      if (len2[1] > over[1]) bond_damage[b + 1] = 1.0f;
+    }
+    for (; b < last; ++b) {
       const int j = neighbors[b];
-      const double dx = x[3 * j] - xi[0], dy = x[3 * j + 1] - xi[1], dz = x[3 * j + 2] - xi[2];
-      const double ex = y[3 * j] - yi[0], ey = y[3 * j + 1] - yi[1], ez = y[3 * j + 2] - yi[2];
+      const double dx = x[3 * j] - xi0, dy = x[3 * j + 1] - xi1, dz = x[3 * j + 2] - xi2;
+      const double ex = y[3 * j] - yi0, ey = y[3 * j + 1] - yi1, ez = y[3 * j + 2] - yi2;
       const double len2 = ex * ex + ey * ey + ez * ez, zeta2 = dx * dx + dy * dy + dz * dz;
       if (len2 > limit * zeta2) bond_damage[b] = 1.0f;
     }
