@@ -118,6 +118,30 @@ LpsRef lps_reference(const Body& b, double K, double G, const Omega& w, const st
 struct LpsOut {
   std::vector<double> m, theta, f, energy;
 };
+// theta_i = (3 / m_i) sum_j (1 - d_ij) omega |xi| e V_j,  e = |eta + xi| - |xi|
+// The dilatation on its own, bond by bond in Peridigm's order: the fused kernel must give the
+// same bits.
+template <class Omega>
+void reference_dilatation(int begin, int end, const int* offsets, const int* neighbors, const double* x, const double* y,
+                const double* volume, const float* bond_damage, const double* m, const double* horizon,
+                const Omega& omega, double* theta) {
+  for (int i = begin; i < end; ++i) {
+    const double* xi = x + 3 * i;
+    const double* yi = y + 3 * i;
+    double sum = 0.0;
+    for (int b = offsets[i]; b < offsets[i + 1]; ++b) {
+      const int j = neighbors[b];
+      const double dx = x[3 * j] - xi[0], dy = x[3 * j + 1] - xi[1], dz = x[3 * j + 2] - xi[2];
+      const double zeta = std::sqrt(dx * dx + dy * dy + dz * dz);
+      const double ex = y[3 * j] - yi[0], ey = y[3 * j + 1] - yi[1], ez = y[3 * j + 2] - yi[2];
+      const double e = std::sqrt(ex * ex + ey * ey + ez * ez) - zeta;
+      const double intact = bond_damage ? 1.0 - bond_damage[b] : 1.0;
+      sum += 3.0 * omega(zeta, horizon[i]) * intact * zeta * e * volume[j] / m[i];
+    }
+    theta[i] = m[i] > 0.0 ? sum : 0.0;
+  }
+}
+
 LpsOut run_lps(const Body& b, double K, double G, const Omega& w, const std::vector<float>* damage = nullptr) {
   LpsOut o;
   const int n = b.n();
@@ -136,7 +160,7 @@ LpsOut run_lps(const Body& b, double K, double G, const Omega& w, const std::vec
                                   scratch.data());
   // The stand-alone dilatation kernel gives the same theta.
   std::vector<double> theta(n, -1.0);
-  kerf::lps::dilatation(0, n, b.offsets.data(), b.neighbors.data(), b.x.data(), b.y.data(), b.vol.data(), d,
+  reference_dilatation(0, n, b.offsets.data(), b.neighbors.data(), b.x.data(), b.y.data(), b.vol.data(), d,
                         o.m.data(), b.h.data(), w, theta.data());
   for (int i = 0; i < n; ++i) EXPECT_EQ(theta[i], o.theta[i]) << "point " << i;
   return o;

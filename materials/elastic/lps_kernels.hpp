@@ -38,28 +38,6 @@ void weighted_volume(int begin, int end, const int* offsets, const int* neighbor
   }
 }
 
-// theta_i = (3 / m_i) sum_j (1 - d_ij) omega |xi| e V_j,  e = |eta + xi| - |xi|
-template <class Omega>
-void dilatation(int begin, int end, const int* offsets, const int* neighbors, const double* x, const double* y,
-                const double* volume, const float* bond_damage, const double* m, const double* horizon,
-                const Omega& omega, double* theta) {
-  for (int i = begin; i < end; ++i) {
-    const double* xi = x + 3 * i;
-    const double* yi = y + 3 * i;
-    double sum = 0.0;
-    for (int b = offsets[i]; b < offsets[i + 1]; ++b) {
-      const int j = neighbors[b];
-      const double dx = x[3 * j] - xi[0], dy = x[3 * j + 1] - xi[1], dz = x[3 * j + 2] - xi[2];
-      const double zeta = std::sqrt(dx * dx + dy * dy + dz * dz);
-      const double ex = y[3 * j] - yi[0], ey = y[3 * j + 1] - yi[1], ez = y[3 * j + 2] - yi[2];
-      const double e = std::sqrt(ex * ex + ey * ey + ez * ez) - zeta;
-      const double intact = bond_damage ? 1.0 - bond_damage[b] : 1.0;
-      sum += 3.0 * omega(zeta, horizon[i]) * intact * zeta * e * volume[j] / m[i];
-    }
-    theta[i] = m[i] > 0.0 ? sum : 0.0;
-  }
-}
-
 // Dilatation and force of each point in one visit of its bonds (the force state of i needs only
 // theta_i and m_i): a first loop over i's bonds computes theta_i and keeps each bond's deformed
 // vector, length and extension in `scratch` (6 doubles per bond, sized for the largest
