@@ -134,15 +134,18 @@ void dilatation_and_force(int begin, int end, const int* offsets, const int* nei
       sb[2] = sb[2] > 0.0 ? t / sb[2] : 0.0;
     }
     double deviatoric = 0;
+    // f_i is accumulated in registers from its current value, bond after bond: the same sums in
+    // the same order as adding into memory (no j equals i), without the store-to-load chain.
+    double fi0 = force_density[3 * i], fi1 = force_density[3 * i + 1], fi2 = force_density[3 * i + 2];
     for (int b = 0; b < count; ++b) {
       const int j = nbr[b];
       const double* sb = scratch + 6 * b;
       const double s = sb[2];
       const double bx = s * sb[3], by = s * sb[4], bz = s * sb[5];
       const double vj = volume[j];
-      force_density[3 * i] += bx * vj;
-      force_density[3 * i + 1] += by * vj;
-      force_density[3 * i + 2] += bz * vj;
+      fi0 += bx * vj;
+      fi1 += by * vj;
+      fi2 += bz * vj;
       force_density[3 * j] -= bx * vi;
       force_density[3 * j + 1] -= by * vi;
       force_density[3 * j + 2] -= bz * vi;
@@ -153,6 +156,7 @@ void dilatation_and_force(int begin, int end, const int* offsets, const int* nei
         deviatoric += intact * omega(zeta, hi) * ed * ed * vj;
       }
     }
+    force_density[3 * i] = fi0, force_density[3 * i + 1] = fi1, force_density[3 * i + 2] = fi2;
     if (energy) energy[i] = (0.5 * bulk * sum * sum + 0.5 * alpha * deviatoric) * vi;
   }
 }

@@ -21,6 +21,8 @@ inline void force(int begin, int end, const int* offsets, const int* neighbors, 
     const double c = micromodulus(bulk, horizon[i]);
     const double vi = volume[i];
     double w = 0;
+    // f_i in registers from its current value, bond after bond (same sums, same order).
+    double fi0 = force_density[3 * i], fi1 = force_density[3 * i + 1], fi2 = force_density[3 * i + 2];
     for (int b = offsets[i]; b < offsets[i + 1]; ++b) {
       const int j = neighbors[b];
       const double dx = x[3 * j] - xi[0], dy = x[3 * j + 1] - xi[1], dz = x[3 * j + 2] - xi[2];
@@ -33,14 +35,15 @@ inline void force(int begin, int end, const int* offsets, const int* neighbors, 
       const double s = len > 0.0 ? t / len : 0.0;
       const double bx = s * ex, by = s * ey, bz = s * ez;
       const double vj = volume[j];
-      force_density[3 * i] += bx * vj;
-      force_density[3 * i + 1] += by * vj;
-      force_density[3 * i + 2] += bz * vj;
+      fi0 += bx * vj;
+      fi1 += by * vj;
+      fi2 += bz * vj;
       force_density[3 * j] -= bx * vi;
       force_density[3 * j + 1] -= by * vi;
       force_density[3 * j + 2] -= bz * vi;
       if (energy) w += intact * 0.25 * c * stretch * stretch * zeta * vj;
     }
+    force_density[3 * i] = fi0, force_density[3 * i + 1] = fi1, force_density[3 * i + 2] = fi2;
     if (energy) energy[i] = w * vi;
   }
 }
