@@ -12,3 +12,8 @@ target_compile_definitions(kerf_unit_tests PRIVATE KERF_EXE="$<TARGET_FILE:kerf>
 add_dependencies(kerf_unit_tests kerf)
 include(GoogleTest)
 gtest_discover_tests(kerf_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# docs/parameters.md is generated from the components' specs; it must match the code.
+add_test(NAME docs.parameters_up_to_date
+         COMMAND bash -c "diff -u '${CMAKE_SOURCE_DIR}/docs/parameters.md' <('$<TARGET_FILE:kerf>' --parameters-markdown) || { echo 'docs/parameters.md is stale: regenerate it with: build/kerf --parameters-markdown > docs/parameters.md'; exit 1; }")
+set_tests_properties(docs.parameters_up_to_date PROPERTIES LABELS unit)

@@ -1,6 +1,6 @@
 // kerf: the command line.
 //   kerf DECK [--quiet] [--check] [--output-dir DIR]
-//   kerf --help | --parameters NAME | --version
+//   kerf --help | --parameters NAME | --parameters-markdown | --version
 // Exit codes: 0 success, 2 bad deck or unsupported feature, 3 run failure, 4 interrupted
 // (SIGINT/SIGTERM: the current step is finished and written first).
 #include "app/simulation.hpp"
@@ -17,7 +17,7 @@ namespace {
 
 const char* kUsage =
     "usage: kerf DECK.xml|DECK.yaml [--quiet] [--check] [--output-dir DIR]\n"
-    "       kerf --help | --parameters NAME | --version\n"
+    "       kerf --help | --parameters NAME | --parameters-markdown | --version\n"
     "  --quiet         no progress line or summary\n"
     "  --check         check the deck and mesh, write nothing\n"
     "  --output-dir D  write output files into D (default: the current directory)\n"
@@ -40,6 +40,9 @@ int main(int argc, char** argv) {
     const std::string a = argv[k];
     if (a == "--help" || a == "-h") {
       say(std::string(kUsage) + "\n" + kerf::component_catalogue());
+      return 0;
+    } else if (a == "--parameters-markdown") {
+      say(kerf::parameter_reference_markdown());
       return 0;
     } else if (a == "--version") {
       say(std::string("kerf ") + KERF_VERSION + "\n");

@@ -570,6 +570,33 @@ std::string component_catalogue() {
   return os.str();
 }
 
+std::string parameter_reference_markdown() {
+  std::ostringstream os;
+  os << "# Parameter reference\n\n"
+        "Generated from the components' own specifications by `kerf --parameters-markdown`; the test\n"
+        "`docs.parameters_up_to_date` fails when this file and the code disagree.\n\n";
+  auto section = [&](const char* title, const auto& registry) {
+    os << "## " << title << "\n\n";
+    for (const auto& n : registry.names()) os << registry.find(n)->spec().reference_markdown();
+  };
+  os << "## Deck structure\n\n" << top_level_spec().reference_markdown() << block_spec().reference_markdown()
+     << solver_list_spec().reference_markdown() << output_list_spec().reference_markdown();
+  section("Discretizations", Registry<Discretization>::instance());
+  section("Materials", Registry<Material>::instance());
+  section("Damage models", Registry<DamageModel>::instance());
+  section("Boundary and initial conditions", Registry<BoundaryCondition>::instance());
+  section("Solvers", Registry<Solver>::instance());
+  os << "## Output variables\n\n| variable | kind | meaning |\n|---|---|---|\n";
+  for (const auto& n : OutputCatalogue::instance().names()) {
+    const OutputVariable* v = OutputCatalogue::instance().find(n);
+    const char* kind = v->kind == OutputVariable::Kind::Nodal ? (v->components == 3 ? "nodal vector (X, Y, Z)" : "nodal")
+                       : v->kind == OutputVariable::Kind::Element ? "element"
+                                                                  : "global";
+    os << "| `" << n << "` | " << kind << " | " << v->doc << " |\n";
+  }
+  return os.str();
+}
+
 std::string component_reference(const std::string& name) {
   if (auto* e = Registry<Discretization>::instance().find(name)) return e->spec().reference();
   if (auto* e = Registry<Material>::instance().find(name)) return e->spec().reference();

@@ -63,6 +63,8 @@ class Simulation {
 
 // Lists every registered component (for `kerf --help`).
 std::string component_catalogue();
+// The reference of every component as Markdown (docs/parameters.md).
+std::string parameter_reference_markdown();
 // The parameter reference of one component by deck name, or "" if none has that name.
 std::string component_reference(const std::string& name);
 

@@ -61,6 +61,14 @@ std::string value_text(const Teuchos::ParameterEntry& e) {
 
 std::string format_bound(double v) { return format_number(v); }
 
+// " > 0", " >= -1 and < 0.5", or "".
+std::string range_text(const ParamSpec& p) {
+  std::string r;
+  if (std::isfinite(p.min)) r += std::string(p.min_exclusive ? " > " : " >= ") + format_bound(p.min);
+  if (std::isfinite(p.max)) r += std::string(r.empty() ? " " : " and ") + (p.max_exclusive ? "< " : "<= ") + format_bound(p.max);
+  return r;
+}
+
 }  // namespace
 
 std::string format_number(double v) {
@@ -272,7 +280,7 @@ std::string ComponentSpec::reference() const {
     if (p.required) os << ", required";
     else if (!p.default_text.empty()) os << ", default " << p.default_text;
     os << ")";
-    if (std::isfinite(p.min)) os << (p.min_exclusive ? " > " : " >= ") << format_bound(p.min);
+    os << range_text(p);
     if (!p.choices.empty()) {
       os << " one of:";
       for (const auto& c : p.choices) os << " '" << c << "'";
@@ -280,6 +288,23 @@ std::string ComponentSpec::reference() const {
     os << "\n      " << p.doc << "\n";
   }
   for (const auto& pat : patterns_) os << "  " << pat.second << "\n";
+  return os.str();
+}
+
+std::string ComponentSpec::reference_markdown() const {
+  std::ostringstream os;
+  os << "### " << name_ << "\n\n" << doc_ << "\n\n";
+  os << "| parameter | type | unit | default | range or choices | meaning |\n|---|---|---|---|---|---|\n";
+  for (const auto& p : params_) {
+    std::string choices;
+    for (const auto& c : p.choices) choices += (choices.empty() ? "" : ", ") + ("`" + c + "`");
+    const std::string range = range_text(p);
+    os << "| `" << p.name << "` | " << type_name(p.type) << " | " << p.unit << " | "
+       << (p.required ? "required" : p.default_text.empty() ? "—" : "`" + p.default_text + "`") << " | "
+       << (choices.empty() ? (range.empty() ? "" : range.substr(1)) : choices) << " | " << p.doc << " |\n";
+  }
+  for (const auto& pat : patterns_) os << "| " << pat.second << " | | | | | |\n";
+  os << "\n";
   return os.str();
 }
 

@@ -61,8 +61,10 @@ class ComponentSpec {
   // full path of the first problem found.
   void check(Teuchos::ParameterList& list, const std::string& path) const;
 
-  // Human-readable reference (for `kerf --parameters NAME`).
+  // Human-readable reference (for `kerf --parameters NAME`), and the same as a Markdown table
+  // (docs/parameters.md is generated from it, so the docs cannot drift from the code).
   std::string reference() const;
+  std::string reference_markdown() const;
 
  private:
   std::string name_, doc_;
