@@ -2,6 +2,7 @@
 // exit with code 2, name the deck path of the problem on stderr, and write no output file.
 #include "test_support.hpp"
 
+#include <exodusII.h>
 #include <gtest/gtest.h>
 
 using kerf_test::replace_once;
@@ -129,3 +130,40 @@ const CliCase kCliCases[] = {
 
 INSTANTIATE_TEST_SUITE_P(Deck, KerfCliDeckError, ::testing::ValuesIn(kCliCases),
                          [](const ::testing::TestParamInfo<CliCase>& i) { return std::string(i.param.name); });
+
+// The times of the records of an Exodus file.
+static std::vector<double> record_times(const std::string& file) {
+  int cpu = 8, io = 0;
+  float version = 0;
+  const int exo = ex_open(file.c_str(), EX_READ, &cpu, &io, &version);
+  if (exo < 0) return {};
+  std::vector<double> times(static_cast<size_t>(ex_inquire_int(exo, EX_INQ_TIME)));
+  if (!times.empty()) ex_get_all_times(exo, times.data());
+  ex_close(exo);
+  return times;
+}
+
+TEST(KerfCli, OutputWindowAndFrequency) {
+  // 3 steps of 1e-5 s, frequency 1: records at steps 0..3. Peridigm's window counts the initial
+  // state as 1: Initial Output Step 2 and Final Output Step 3 keep steps 1 and 2 only.
+  TempDir dir;
+  std::string deck = kerf_test::valid_yaml_deck("window");
+  deck = replace_once(deck, "    Output Frequency: 1\n",
+                      "    Output Frequency: 1\n    Initial Output Step: 2\n    Final Output Step: 3\n");
+  kerf_test::write_file(dir.file("deck.yaml"), deck);
+  const auto r = run_kerf({"deck.yaml", "--quiet"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<double> t = record_times(dir.file("window.e"));
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_DOUBLE_EQ(t[0], 1e-5);
+  EXPECT_DOUBLE_EQ(t[1], 2e-5);
+
+  TempDir every_other;
+  deck = replace_once(kerf_test::valid_yaml_deck("freq2"), "    Output Frequency: 1\n", "    Output Frequency: 2\n");
+  kerf_test::write_file(every_other.file("deck.yaml"), deck);
+  ASSERT_EQ(run_kerf({"deck.yaml", "--quiet"}, every_other.path()).exit_code, 0);
+  const std::vector<double> t2 = record_times(every_other.file("freq2.e"));
+  ASSERT_EQ(t2.size(), 2u);  // steps 0 and 2; the last step (3) is not forced, as in Peridigm
+  EXPECT_DOUBLE_EQ(t2[0], 0.0);
+  EXPECT_DOUBLE_EQ(t2[1], 2e-5);
+}

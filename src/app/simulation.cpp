@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <cctype>
 #include <fstream>
 #include <set>
@@ -112,7 +113,8 @@ ComponentSpec output_list_spec() {
       .required_string("Output Filename", "file name without the .e extension")
       .optional_int("Output Frequency", 1, "write every this many steps", 1)
       .optional_bool("Parallel Write", true, "accepted for Peridigm decks: Kerf always writes one merged file")
-      .optional_int("Initial Output Step", 0, "not supported when non-zero")
+      .optional_int("Initial Output Step", 1, "first record written, counting the initial state as 1", 1)
+      .optional_int("Final Output Step", std::numeric_limits<int>::max(), "last record written (same count)", 1)
       .sublist("Output Variables", "variables to write (name: true)", true);
 }
 
@@ -242,14 +244,14 @@ void Simulation::build_solvers_and_outputs() {
     if (!p.isSublist(name)) throw DeckError(name, "expected an output parameter list");
     Teuchos::ParameterList& o = p.sublist(name);
     output_list_spec().check(o, name);
-    if (get_int(o, "Initial Output Step", name) != 0)
-      throw NotSupported(join_path(name, "Initial Output Step"), std::to_string(get_int(o, "Initial Output Step", name)));
     OutputList ol;
     ol.file = get_string(o, "Output Filename", name) + ".e";
     if (!options_.output_dir.empty() && ol.file[0] != '/') ol.file = options_.output_dir + "/" + ol.file;
     if (!files.insert(ol.file).second)
       throw DeckError(join_path(name, "Output Filename"), "two output lists write the same file '" + ol.file + "'");
     ol.frequency = get_int(o, "Output Frequency", name);
+    ol.first_record = get_int(o, "Initial Output Step", name);
+    ol.last_record = get_int(o, "Final Output Step", name);
     Teuchos::ParameterList& vars = o.sublist("Output Variables");
     const auto names = OutputCatalogue::instance().names();
     for (auto jt = vars.begin(); jt != vars.end(); ++jt) {
@@ -503,7 +505,7 @@ void Simulation::setup() {
   setup_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (options_.check_only) return;
   for (const auto& ol : output_lists_) {
-    outputs_.push_back(std::make_unique<ExodusOutput>(ol.file, ol.frequency, ol.variables));
+    outputs_.push_back(std::make_unique<ExodusOutput>(ol.file, ol.frequency, ol.variables, ol.first_record, ol.last_record));
     outputs_.back()->open(scene_->cloud, comm_);
   }
 }

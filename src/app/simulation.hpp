@@ -39,6 +39,7 @@ class Simulation {
   struct OutputList {
     std::string file;
     int frequency = 1;
+    int first_record = 1, last_record = 1;
     std::vector<const OutputVariable*> variables;
   };
 

@@ -27,8 +27,10 @@ void check(int status, const std::string& what, const std::string& file) {
 
 }  // namespace
 
-ExodusOutput::ExodusOutput(std::string file, int frequency, std::vector<const OutputVariable*> variables)
-    : file_(std::move(file)), frequency_(frequency), vars_(std::move(variables)) {}
+ExodusOutput::ExodusOutput(std::string file, int frequency, std::vector<const OutputVariable*> variables,
+                           int first_record, int last_record)
+    : file_(std::move(file)), frequency_(frequency), first_record_(first_record), last_record_(last_record),
+      vars_(std::move(variables)) {}
 
 ExodusOutput::~ExodusOutput() { close(); }
 
@@ -111,7 +113,7 @@ void ExodusOutput::open(const PointCloud& cloud, MPI_Comm comm) {
 
 void ExodusOutput::write(int step, double time, const OutputContext& ctx, bool force) {
   if (step == last_step_) return;
-  if (!force && (frequency_ <= 0 || step % frequency_ != 0)) return;
+  if (!force && !due(step)) return;
   last_step_ = step;
   const int owned = ctx.dec->num_owned;
 

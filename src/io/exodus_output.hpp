@@ -9,6 +9,7 @@
 
 #include <mpi.h>
 
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -17,14 +18,21 @@ namespace kerf {
 
 class ExodusOutput {
  public:
-  ExodusOutput(std::string file, int frequency, std::vector<const OutputVariable*> variables);
+  // Records at steps that are multiples of `frequency`, and (Peridigm's output window, counted
+  // from 1 at the initial state) with first_record <= step + 1 <= last_record.
+  ExodusOutput(std::string file, int frequency, std::vector<const OutputVariable*> variables, int first_record = 1,
+               int last_record = std::numeric_limits<int>::max());
   ~ExodusOutput();
   ExodusOutput(const ExodusOutput&) = delete;
   ExodusOutput& operator=(const ExodusOutput&) = delete;
 
   // Rank 0 creates the file and writes the mesh; collective.
   void open(const PointCloud& cloud, MPI_Comm comm);
-  // Collective. Writes a record when `step` is a multiple of the frequency, or when forced.
+  // Whether a record is due at `step`.
+  bool due(int step) const {
+    return frequency_ > 0 && step % frequency_ == 0 && step + 1 >= first_record_ && step + 1 <= last_record_;
+  }
+  // Collective. Writes a record when one is due at `step`, or when forced.
   void write(int step, double time, const OutputContext& ctx, bool force = false);
   void close();
 
@@ -35,6 +43,7 @@ class ExodusOutput {
  private:
   std::string file_;
   int frequency_;
+  int first_record_, last_record_;
   std::vector<const OutputVariable*> vars_;
   MPI_Comm comm_ = MPI_COMM_NULL;
   int rank_ = 0, size_ = 1;

@@ -27,7 +27,7 @@ struct RunControl {
   }
   bool output_due(int step) const {
     for (const auto& o : *outputs)
-      if (o->frequency() > 0 && step % o->frequency() == 0) return true;
+      if (o->due(step)) return true;
     return false;
   }
 };

@@ -54,7 +54,7 @@ class Verlet : public Solver {
       for (auto& c : s.conditions) c->apply_initial(bc, t0);
       s.set_current_position();
       force_timed(t0);
-      rc.write_outputs(rc.first_step, t0, true);
+      rc.write_outputs(rc.first_step, t0);
     }
     Progress progress(rc.quiet || s.rank != 0, nsteps, static_cast<double>(s.global_bonds));
     if (s.rank == 0 && !rc.quiet)
