@@ -81,6 +81,18 @@ std::vector<int> partition_points(const PointCloud& cloud, MPI_Comm comm) {
   const long long n = static_cast<long long>(cloud.size());
   std::vector<int> owner(n, 0);
   if (size == 1) return owner;
+  // Zoltan's RCB fails (and can hang) when ranks have no points to start from; so few points
+  // are split by sorted coordinates instead, in equal contiguous shares (some ranks may get none).
+  if (n < 16LL * size) {
+    std::vector<long long> order(n);
+    std::iota(order.begin(), order.end(), 0LL);
+    std::sort(order.begin(), order.end(), [&](long long a, long long b) {
+      return std::lexicographical_compare(&cloud.x[3 * a], &cloud.x[3 * a] + 3, &cloud.x[3 * b], &cloud.x[3 * b] + 3) ||
+             (std::equal(&cloud.x[3 * a], &cloud.x[3 * a] + 3, &cloud.x[3 * b]) && a < b);
+    });
+    for (long long k = 0; k < n; ++k) owner[order[k]] = static_cast<int>(k * size / n);
+    return owner;
+  }
 
   // Each rank hands Zoltan2 a contiguous slice; the answers are gathered so every rank knows all.
   const long long begin = n * rank / size, end = n * (rank + 1) / size;

@@ -38,7 +38,8 @@ struct NeighborRules {
 };
 
 // The rank owning each cloud point. Recursive coordinate bisection (Zoltan2); all ranks get the
-// same answer. One rank: all zeros, without calling Zoltan2.
+// same answer. One rank: all zeros, without calling Zoltan2; fewer than 16 points per rank:
+// contiguous shares of the points sorted by coordinates (ranks may own none).
 std::vector<int> partition_points(const PointCloud& cloud, MPI_Comm comm);
 
 // This rank's points and bonds. j is a neighbor of i when j != i, no bond filter cuts the segment,
