@@ -56,13 +56,16 @@ uint64_t spread_bits(uint64_t v) {
 }
 
 // Peridigm's PdQuickGrid neighborhood: every cell within +-n_a cells on each axis.
-void lattice_box(const PointCloud::Lattice& g, long long point, double horizon, std::vector<size_t>& found) {
+// `covering`: enough cells to hold the whole sphere of the horizon (candidates for spherical
+// neighborhoods), instead of Peridigm's rounded count.
+void lattice_box(const PointCloud::Lattice& g, long long point, double horizon, bool covering,
+                 std::vector<size_t>& found) {
   const long long idx[3] = {point % g.n[0], (point / g.n[0]) % g.n[1], point / (g.n[0] * g.n[1])};
   long long lo[3], hi[3];
   for (int d = 0; d < 3; ++d) {
     const double ratio = horizon / g.spacing[d];
     long long n = static_cast<long long>(ratio);
-    if (ratio - n >= 0.5) ++n;
+    if (covering ? ratio > n : ratio - n >= 0.5) ++n;
     n = std::min(n, g.n[d]);
     lo[d] = std::max(0LL, idx[d] - n);
     hi[d] = std::min(g.n[d] - 1, idx[d] + n);
@@ -159,10 +162,11 @@ Decomposition decompose(const PointCloud& cloud, const std::vector<int>& owner, 
   }
   for (int b = 0; b < num_blocks; ++b) dec.block_begin[b + 1] += dec.block_begin[b];
 
-  // Neighbor search over the whole cloud (a k-d tree, unless the lattice gives neighbors directly).
+  // Neighbor search over the whole cloud: a k-d tree, or on a lattice the cells around the point
+  // (Peridigm's box, or the cells covering the horizon's sphere, filtered below).
   CloudAdaptor adaptor{cloud};
   KdTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
-  if (!cloud.on_lattice || rules.spherical_on_lattice) tree.buildIndex();
+  if (!cloud.on_lattice) tree.buildIndex();
   std::vector<size_t> found;
   // Neighbors are first stored as cloud indices, then renumbered in place to local ids (no
   // second bond-sized array: at a million points that is hundreds of megabytes).
@@ -174,7 +178,7 @@ Decomposition decompose(const PointCloud& cloud, const std::vector<int>& owner, 
   auto candidates = [&](long long ci, std::vector<size_t>& out) {
     const double h = (*rules.horizon)[ci];
     out.clear();
-    if (box) lattice_box(cloud.lattice, ci, h, out);
+    if (cloud.on_lattice) lattice_box(cloud.lattice, ci, h, /*covering=*/!box, out);
     else {
       WithinRadius result{h * h * (1 + 1e-12), out};
       tree.findNeighbors(result, &cloud.x[3 * ci], nanoflann::SearchParams());
