@@ -2,14 +2,15 @@
 // Critical-stretch bond breaking (Silling & Askari 2005): a bond breaks for good once its stretch
 // s = (|y_j - y_i| - |x_j - x_i|) / |x_j - x_i| exceeds s_c. Tested without square roots as
 // |y_j - y_i|^2 > (1 + s_c)^2 |x_j - x_i|^2 (the same test for s_c > -1, up to the last bit).
+#include "core/simd.hpp"
+
 #include <cmath>
 
 namespace kerf::critical_stretch {
 
 inline void break_bonds(int begin, int end, const int* offsets, const int* neighbors, const double* x,
                         const double* y, double critical_stretch, float* bond_damage) {
-  // Two bonds at a time (GCC/Clang vector extension: packed SSE2 arithmetic, same IEEE results).
-  typedef double v2d __attribute__((vector_size(16)));
+  // Two bonds at a time (core/simd.hpp: packed arithmetic, the same results as scalar).
   const double limit = (1.0 + critical_stretch) * (1.0 + critical_stretch);
   for (int i = begin; i < end; ++i) {
     const double xi0 = x[3 * i], xi1 = x[3 * i + 1], xi2 = x[3 * i + 2];

@@ -4,22 +4,10 @@
 // `Omega` is a functor omega(zeta, horizon); `bond_damage` may be null (no damage model).
 #include <cmath>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
+#include "core/simd.hpp"
 
 namespace kerf::lps {
 
-// Two doubles, operated on element by element (GCC/Clang vector extension).
-typedef double v2d __attribute__((vector_size(16)));
-
-inline v2d sqrt2(v2d a) {
-#if defined(__SSE2__)
-  return reinterpret_cast<v2d>(_mm_sqrt_pd(reinterpret_cast<__m128d>(a)));
-#else
-  return v2d{std::sqrt(a[0]), std::sqrt(a[1])};
-#endif
-}
 
 // m_i = sum_j omega |xi|^2 V_j   (weighted volume, reference configuration, all bonds)
 template <class Omega>

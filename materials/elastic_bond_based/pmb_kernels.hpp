@@ -2,6 +2,8 @@
 // Prototype microelastic brittle (PMB) bond-based kernels (Silling 2000; Silling & Askari 2005).
 // Micromodulus c = 18 K / (pi delta^4). Each directed bond carries half the pair force, so the
 // two directions together give f = c s (unit deformed bond) V_i V_j.
+#include "core/simd.hpp"
+
 #include <cmath>
 
 namespace kerf::pmb {
@@ -12,27 +14,21 @@ inline double micromodulus(double bulk, double horizon) {
 }
 
 // Stored energy of the point (optional, J): V_i sum_j (1-d) c s^2 |xi| V_j / 4.
+// Bonds two at a time (core/simd.hpp): square roots and divisions packed, same results as scalar.
 inline void force(int begin, int end, const int* offsets, const int* neighbors, const double* x, const double* y,
                   const double* volume, const float* bond_damage, const double* horizon, double bulk,
                   double* force_density, double* energy) {
   for (int i = begin; i < end; ++i) {
-    const double* xi = x + 3 * i;
-    const double* yi = y + 3 * i;
+    const double xi0 = x[3 * i], xi1 = x[3 * i + 1], xi2 = x[3 * i + 2];
+    const double yi0 = y[3 * i], yi1 = y[3 * i + 1], yi2 = y[3 * i + 2];
     const double c = micromodulus(bulk, horizon[i]);
     const double vi = volume[i];
     double w = 0;
     // f_i in registers from its current value, bond after bond (same sums, same order).
     double fi0 = force_density[3 * i], fi1 = force_density[3 * i + 1], fi2 = force_density[3 * i + 2];
-    for (int b = offsets[i]; b < offsets[i + 1]; ++b) {
-      const int j = neighbors[b];
-      const double dx = x[3 * j] - xi[0], dy = x[3 * j + 1] - xi[1], dz = x[3 * j + 2] - xi[2];
-      const double zeta = std::sqrt(dx * dx + dy * dy + dz * dz);
-      const double ex = y[3 * j] - yi[0], ey = y[3 * j + 1] - yi[1], ez = y[3 * j + 2] - yi[2];
-      const double len = std::sqrt(ex * ex + ey * ey + ez * ez);
-      const double stretch = (len - zeta) / zeta;
-      const double intact = bond_damage ? 1.0 - bond_damage[b] : 1.0;
-      const double t = 0.5 * intact * c * stretch;
-      const double s = len > 0.0 ? t / len : 0.0;
+    // One bond's force on i and j; `s` = t / |y|, the rest as in the scalar formula.
+    auto apply = [&](int j, double s, double ex, double ey, double ez, double stretch, double zeta,
+                     double intact) {
       const double bx = s * ex, by = s * ey, bz = s * ez;
       const double vj = volume[j];
       fi0 += bx * vj;
@@ -42,6 +38,35 @@ inline void force(int begin, int end, const int* offsets, const int* neighbors, 
       force_density[3 * j + 1] -= by * vi;
       force_density[3 * j + 2] -= bz * vi;
       if (energy) w += intact * 0.25 * c * stretch * stretch * zeta * vj;
+    };
+    int b = offsets[i];
+    const int last = offsets[i + 1];
+    for (; b + 2 <= last; b += 2) {
+      const int j0 = neighbors[b], j1 = neighbors[b + 1];
+      const v2d dx = {x[3 * j0] - xi0, x[3 * j1] - xi0}, dy = {x[3 * j0 + 1] - xi1, x[3 * j1 + 1] - xi1},
+                dz = {x[3 * j0 + 2] - xi2, x[3 * j1 + 2] - xi2};
+      const v2d ex = {y[3 * j0] - yi0, y[3 * j1] - yi0}, ey = {y[3 * j0 + 1] - yi1, y[3 * j1 + 1] - yi1},
+                ez = {y[3 * j0 + 2] - yi2, y[3 * j1 + 2] - yi2};
+      const v2d zeta = sqrt2(dx * dx + dy * dy + dz * dz);
+      const v2d len = sqrt2(ex * ex + ey * ey + ez * ez);
+      const v2d stretch = (len - zeta) / zeta;
+      const v2d intact = bond_damage ? v2d{1.0 - bond_damage[b], 1.0 - bond_damage[b + 1]} : v2d{1.0, 1.0};
+      const v2d t = 0.5 * intact * c * stretch;
+      const v2d safe_len = {len[0] > 0.0 ? len[0] : 1.0, len[1] > 0.0 ? len[1] : 1.0};
+      const v2d ratio = t / safe_len;
+      apply(j0, len[0] > 0.0 ? ratio[0] : 0.0, ex[0], ey[0], ez[0], stretch[0], zeta[0], intact[0]);
+      apply(j1, len[1] > 0.0 ? ratio[1] : 0.0, ex[1], ey[1], ez[1], stretch[1], zeta[1], intact[1]);
+    }
+    for (; b < last; ++b) {
+      const int j = neighbors[b];
+      const double dx = x[3 * j] - xi0, dy = x[3 * j + 1] - xi1, dz = x[3 * j + 2] - xi2;
+      const double zeta = std::sqrt(dx * dx + dy * dy + dz * dz);
+      const double ex = y[3 * j] - yi0, ey = y[3 * j + 1] - yi1, ez = y[3 * j + 2] - yi2;
+      const double len = std::sqrt(ex * ex + ey * ey + ez * ez);
+      const double stretch = (len - zeta) / zeta;
+      const double intact = bond_damage ? 1.0 - bond_damage[b] : 1.0;
+      const double t = 0.5 * intact * c * stretch;
+      apply(j, len > 0.0 ? t / len : 0.0, ex, ey, ez, stretch, zeta, intact);
     }
     force_density[3 * i] = fi0, force_density[3 * i + 1] = fi1, force_density[3 * i + 2] = fi2;
     if (energy) energy[i] = w * vi;
