@@ -19,11 +19,8 @@ inline void break_bonds(int begin, int end, const int* offsets, const int* neigh
     const int last = offsets[i + 1];
     for (; b + 2 <= last; b += 2) {
       const int j0 = neighbors[b], j1 = neighbors[b + 1];
-      const v2d dx = {x[3 * j0] - xi0, x[3 * j1] - xi0}, dy = {x[3 * j0 + 1] - xi1, x[3 * j1 + 1] - xi1},
-                dz = {x[3 * j0 + 2] - xi2, x[3 * j1 + 2] - xi2};
-      const v2d ex = {y[3 * j0] - yi0, y[3 * j1] - yi0}, ey = {y[3 * j0 + 1] - yi1, y[3 * j1 + 1] - yi1},
-                ez = {y[3 * j0 + 2] - yi2, y[3 * j1 + 2] - yi2};
-      const v2d len2 = ex * ex + ey * ey + ez * ez, zeta2 = dx * dx + dy * dy + dz * dz;
+      const BondPair g = gather_bond_pair(x, y, i, j0, j1);
+      const v2d len2 = g.ex * g.ex + g.ey * g.ey + g.ez * g.ez, zeta2 = g.dx * g.dx + g.dy * g.dy + g.dz * g.dz;
       const v2d over = limit * zeta2;
       if (len2[0] > over[0]) bond_damage[b] = 1.0f;
       if (len2[1] > over[1]) bond_damage[b + 1] = 1.0f;

@@ -62,13 +62,9 @@ void dilatation_and_force(int begin, int end, const int* offsets, const int* nei
     int b = 0;
     for (; b + 2 <= count; b += 2) {
       const int j0 = nbr[b], j1 = nbr[b + 1];
-      const v2d dx = {x[3 * j0] - xi[0], x[3 * j1] - xi[0]};
-      const v2d dy = {x[3 * j0 + 1] - xi[1], x[3 * j1 + 1] - xi[1]};
-      const v2d dz = {x[3 * j0 + 2] - xi[2], x[3 * j1 + 2] - xi[2]};
-      const v2d ex = {y[3 * j0] - yi[0], y[3 * j1] - yi[0]};
-      const v2d ey = {y[3 * j0 + 1] - yi[1], y[3 * j1 + 1] - yi[1]};
-      const v2d ez = {y[3 * j0 + 2] - yi[2], y[3 * j1 + 2] - yi[2]};
-      const v2d zeta = sqrt2(dx * dx + dy * dy + dz * dz);
+      const BondPair g = gather_bond_pair(x, y, i, j0, j1);
+      const v2d ex = g.ex, ey = g.ey, ez = g.ez;
+      const v2d zeta = sqrt2(g.dx * g.dx + g.dy * g.dy + g.dz * g.dz);
       const v2d len = sqrt2(ex * ex + ey * ey + ez * ez);
       const v2d e = len - zeta;
       const v2d intact = dmg ? v2d{1.0 - dmg[b], 1.0 - dmg[b + 1]} : v2d{1.0, 1.0};
