@@ -28,6 +28,15 @@ set_target_properties(Kerf::Trilinos PROPERTIES
 find_package(ExodusII QUIET)
 kerf_require("the Exodus II library" "libexodusii-dev libnetcdf-dev" ExodusII_FOUND)
 
+# netCDF directly: checkpoint files (Exodus is built on it, so it is there wherever Exodus is).
+find_path(NETCDF_INCLUDE_DIR netcdf.h)
+find_library(NETCDF_LIBRARY netcdf)
+set(NETCDF_FOUND FALSE)
+if(NETCDF_INCLUDE_DIR AND NETCDF_LIBRARY)
+  set(NETCDF_FOUND TRUE)
+endif()
+kerf_require("netCDF (checkpoint files)" "libnetcdf-dev" NETCDF_FOUND)
+
 find_path(MUPARSER_INCLUDE_DIR muParser.h)
 find_library(MUPARSER_LIBRARY muparser)
 set(MUPARSER_FOUND FALSE)
@@ -70,9 +79,9 @@ file(GLOB_RECURSE KERF_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/contact/*.cpp)
 add_library(kerf_lib OBJECT ${KERF_SOURCES})
 target_include_directories(kerf_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}
-  ${MUPARSER_INCLUDE_DIR} ${NANOFLANN_INCLUDE_DIR})
+  ${MUPARSER_INCLUDE_DIR} ${NANOFLANN_INCLUDE_DIR} ${NETCDF_INCLUDE_DIR})
 target_link_libraries(kerf_lib PUBLIC Kerf::Trilinos Kerf::ExodusII MPI::MPI_CXX Eigen3::Eigen
-  Boost::headers ${MUPARSER_LIBRARY})
+  Boost::headers ${MUPARSER_LIBRARY} ${NETCDF_LIBRARY})
 target_compile_definitions(kerf_lib PUBLIC KERF_VERSION="${PROJECT_VERSION}")
 
 add_executable(kerf src/app/main.cpp)

@@ -157,3 +157,14 @@ add_test(NAME regression.interrupt
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_interrupt.sh $<TARGET_FILE:kerf> $<TARGET_FILE:kerf-diff>
                  ${CMAKE_CURRENT_BINARY_DIR}/runs/interrupt ${CMAKE_CURRENT_SOURCE_DIR}/long_ring.yaml expanding_ring.e)
 set_tests_properties(regression.interrupt PROPERTIES LABELS "regression" TIMEOUT 120)
+
+# Checkpoint/restart: runs stopped (shortened deck, SIGINT, kill -9, corrupted checkpoints) and
+# resumed equal uninterrupted runs, bit for bit on the same rank count (restart/run_restart.sh).
+foreach(scenario split interrupt kill_loop ranks corrupt refuse rerun)
+  set(test regression.restart.${scenario})
+  add_test(NAME ${test}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart/run_restart.sh ${scenario} $<TARGET_FILE:kerf>
+                   $<TARGET_FILE:kerf-diff> ${KERF_MPIEXEC} ${CMAKE_CURRENT_BINARY_DIR}/runs/restart/${scenario})
+  set_tests_properties(${test} PROPERTIES LABELS "regression;restart" TIMEOUT 600)
+endforeach()
+set_tests_properties(regression.restart.ranks PROPERTIES PROCESSORS 3)

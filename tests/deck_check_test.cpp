@@ -90,6 +90,11 @@ const DeckCase kYamlCases[] = {
      "cannot read expression '1.0/zet'"},
     {"ZeroOutputFrequency", "Output Frequency: 1", "Output Frequency: 0", "Output/Output Frequency", "out of range"},
     {"NegativeFixedDt", "Fixed dt: 0.00001", "Fixed dt: -0.00001", "Solver/Verlet/Fixed dt", "out of range"},
+    {"MisspelledRestartParameter", "  Materials:\n", "  Restart:\n    Interval Step: 5\n  Materials:\n",
+     "Restart/Interval Step", "did you mean 'Interval Steps'?"},
+    {"KeepNoCheckpoint", "  Materials:\n", "  Restart:\n    Keep: 0\n  Materials:\n", "Restart/Keep", "out of range"},
+    {"RestartNotABool", "  Materials:\n", "  Restart: \"sometimes\"\n  Materials:\n", "Restart",
+     "expected true/false (Peridigm's switch) or a list"},
 };
 
 // One test over the table (each MPI start costs ~0.3 s); SCOPED_TRACE names the failing case.

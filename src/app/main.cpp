@@ -1,5 +1,5 @@
 // kerf: the command line.
-//   kerf DECK [--quiet] [--check] [--output-dir DIR]
+//   kerf DECK [--quiet] [--check] [--output-dir DIR] [--restart | --fresh]
 //   kerf --help | --parameters NAME | --parameters-markdown | --version
 // Exit codes: 0 success, 2 bad deck or unsupported feature, 3 run failure, 4 interrupted
 // (SIGINT/SIGTERM: the current step is finished and written first).
@@ -16,11 +16,13 @@
 namespace {
 
 const char* kUsage =
-    "usage: kerf DECK.xml|DECK.yaml [--quiet] [--check] [--output-dir DIR]\n"
+    "usage: kerf DECK.xml|DECK.yaml [--quiet] [--check] [--output-dir DIR] [--restart | --fresh]\n"
     "       kerf --help | --parameters NAME | --parameters-markdown | --version\n"
     "  --quiet         no progress line or summary\n"
     "  --check         check the deck and mesh, write nothing\n"
     "  --output-dir D  write output files into D (default: the current directory)\n"
+    "  --restart       resume from the newest checkpoint (written by the deck's Restart or an interruption)\n"
+    "  --fresh         start over: remove the deck's checkpoints instead of resuming from them\n"
     "  --parameters N  print the parameter reference of component N (e.g. 'Elastic', 'Verlet')\n";
 
 }  // namespace
@@ -63,6 +65,10 @@ int main(int argc, char** argv) {
       options.quiet = true;
     } else if (a == "--check") {
       options.check_only = true;
+    } else if (a == "--restart") {
+      options.restart = true;
+    } else if (a == "--fresh") {
+      options.fresh = true;
     } else if (a == "--output-dir") {
       if (k + 1 >= argc) {
         say("kerf: --output-dir needs a folder\n");
@@ -83,6 +89,10 @@ int main(int argc, char** argv) {
     say(kUsage);
     return 2;
   }
+  if (options.restart && options.fresh) {
+    say("kerf: --restart and --fresh exclude each other\n");
+    return 2;
+  }
 
   try {
     kerf::Simulation sim(kerf::read_deck(deck_file), options, comm);
@@ -95,7 +105,8 @@ int main(int argc, char** argv) {
     sim.run();
   } catch (const kerf::Interrupted& e) {
     if (rank == 0)
-      std::fprintf(stderr, "kerf: %s. Resuming a run is not supported yet: rerun the deck to continue.\n", e.what());
+      std::fprintf(stderr, "kerf: %s.\nkerf: resume with: kerf %s --restart%s\n", e.what(), deck_file.c_str(),
+                   options.output_dir.empty() ? "" : (" --output-dir " + options.output_dir).c_str());
     return 4;
   } catch (const kerf::DeckError& e) {
     if (rank == 0) std::fprintf(stderr, "kerf: error in %s: %s\n", deck_file.c_str(), e.what());

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <cctype>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -85,11 +86,13 @@ ComponentSpec top_level_spec() {
       .sublist("Blocks", "which material, damage model and horizon each block uses", true)
       .sublist("Boundary Conditions", "initial and boundary conditions, node set definitions")
       .allow_pattern([](const std::string& n) { return starts_with(n, "Solver"); }, "Solver...: solver lists, run in order")
-      .allow_pattern([](const std::string& n) { return starts_with(n, "Output"); }, "Output...: output lists");
+      .allow_pattern([](const std::string& n) { return starts_with(n, "Output"); }, "Output...: output lists")
+      .allow_pattern([](const std::string& n) { return n == "Restart"; },
+                     "Restart: true (Peridigm's switch) or a Restart list: checkpoints and resuming");
 }
 
 const std::vector<std::string>& unsupported_top_level() {
-  static const std::vector<std::string> names = {"Contact", "Restart", "Data Loader", "Compute Class Parameters",
+  static const std::vector<std::string> names = {"Contact", "Data Loader", "Compute Class Parameters",
                                                  "Compute", "Compute Class"};
   return names;
 }
@@ -262,6 +265,40 @@ void Simulation::build_solvers_and_outputs() {
       if (get_bool(vars, v, join_path(name, "Output Variables"))) ol.variables.push_back(ov);
     }
     output_lists_.push_back(std::move(ol));
+  }
+
+  // Checkpoints go beside the outputs, in a folder named after the deck.
+  std::string folder = std::filesystem::path(deck_.file).stem().string() + ".restart";
+  if (!options_.output_dir.empty()) folder = options_.output_dir + "/" + folder;
+  checkpoint_settings_ = read_restart_settings(p, folder, options_.output_dir);
+  if (options_.restart) checkpoint_settings_.enabled = true;
+}
+
+RunIdentity Simulation::identity() const {
+  RunIdentity id;
+  const Teuchos::ParameterList& p = *deck_.params;
+  for (auto it = p.begin(); it != p.end(); ++it) {
+    const std::string name = p.name(it);
+    if (starts_with(name, "Solver") || starts_with(name, "Output") || name == "Restart" || name == "Verbose") continue;
+    id.sections[name] = p.isSublist(name) ? fingerprint(p.sublist(name))
+                                          : fnv1a(name.data(), name.size(), fingerprint(Teuchos::ParameterList()));
+  }
+  for (const auto& sl : solvers_) id.solver_lists.push_back(fingerprint(p.sublist(sl.path), {"Final Time", "Verbose"}));
+  id.mesh = mesh_fingerprint(scene_->cloud);
+  id.points = static_cast<long long>(scene_->cloud.size());
+  id.bonds = scene_->global_bonds;
+  return id;
+}
+
+void Simulation::open_outputs() {
+  for (const auto& ol : output_lists_) {
+    outputs_.push_back(std::make_unique<ExodusOutput>(ol.file, ol.frequency, ol.variables, ol.first_record, ol.last_record));
+    const OutputMark* mark = nullptr;
+    if (resume_)
+      for (const auto& m : resume_->header.outputs)
+        if (m.file == ol.file) mark = &m;
+    if (mark) outputs_.back()->open_continuing(scene_->cloud, comm_, mark->records, mark->last_step);
+    else outputs_.back()->open(scene_->cloud, comm_);
   }
 }
 
@@ -504,10 +541,33 @@ void Simulation::setup() {
   build_scene();
   setup_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (options_.check_only) return;
-  for (const auto& ol : output_lists_) {
-    outputs_.push_back(std::make_unique<ExodusOutput>(ol.file, ol.frequency, ol.variables, ol.first_record, ol.last_record));
-    outputs_.back()->open(scene_->cloud, comm_);
+
+  // Resume (Peridigm: whenever the deck has Restart and a checkpoint exists; --restart: it must).
+  const RunIdentity id = identity();
+  const std::string& folder = checkpoint_settings_.directory;
+  if (options_.fresh) {
+    if (rank_ == 0) Checkpointer(checkpoint_settings_, *scene_, outputs_, id).remove_all();
+    MPI_Barrier(comm_);
+  } else if (checkpoint_settings_.enabled) {
+    resume_ = find_resume_point(folder, id, rank_);
+    if (!resume_ && options_.restart)
+      throw DeckError("--restart", "no checkpoint in '" + folder + "' to resume from");
   }
+  if (resume_) {
+    const RunPosition& at = resume_->header.position;
+    if (at.time > solvers_[at.solver_index].final_time * (1 + 1e-14))
+      throw DeckError(join_path(solvers_[at.solver_index].path, "Final Time"),
+                      "the checkpoint " + resume_->file + " is at time " + format_number(at.time) +
+                          ", after this Final Time " + format_number(solvers_[at.solver_index].final_time));
+    restore_checkpoint(resume_->file, *scene_);
+    if (rank_ == 0)  // even when quiet: a resumed run must say so
+      std::fprintf(stderr, "kerf: resuming from %s (step %d, time %s, written on %d rank%s)\n", resume_->file.c_str(),
+                   at.global_step, format_number(at.time).c_str(), resume_->header.ranks,
+                   resume_->header.ranks > 1 ? "s" : "");
+  }
+  open_outputs();
+  checkpointer_ = std::make_unique<Checkpointer>(checkpoint_settings_, *scene_, outputs_, id);
+  if (resume_) checkpointer_->resumed_at(resume_->header.position.global_step);
 }
 
 void Simulation::run() {
@@ -519,10 +579,15 @@ void Simulation::run() {
   rc.output_context.ids = scene_->local_ids.data();
   rc.output_context.rank = scene_->rank;
   rc.quiet = options_.quiet;
-  for (size_t k = 0; k < solvers_.size(); ++k) {
+  rc.checkpoints = checkpointer_.get();
+  const int first_list = resume_ ? resume_->header.position.solver_index : 0;
+  if (resume_) rc.first_step = resume_->header.position.global_step - static_cast<int>(resume_->header.position.solver_step);
+  for (size_t k = first_list; k < solvers_.size(); ++k) {
     rc.initial_time = solvers_[k].initial_time;
     rc.final_time = solvers_[k].final_time;
     rc.first_solver = k == 0;
+    rc.solver_index = static_cast<int>(k);
+    rc.resume = resume_ && static_cast<int>(k) == first_list ? &resume_->header.position : nullptr;
     solvers_[k].solver->run(*scene_, rc);
   }
   for (auto& o : outputs_) o->close();
@@ -553,6 +618,9 @@ void Simulation::run() {
                  force_max > 0 ? updates / force_max : 0.0, force_max > 0 ? updates / force_max / scene_->num_ranks : 0.0,
                  bond_bytes_total / bonds, rss_total_kb / 1024.0);
     for (const auto& o : outputs_) std::fprintf(stderr, "kerf: wrote %s (%d records)\n", o->file().c_str(), o->records());
+    if (checkpointer_->written() > 0)
+      std::fprintf(stderr, "kerf: wrote %d checkpoint%s in %s (%.3f s)\n", checkpointer_->written(),
+                   checkpointer_->written() > 1 ? "s" : "", checkpoint_settings_.directory.c_str(), checkpointer_->seconds());
   }
 }
 
@@ -582,7 +650,8 @@ std::string parameter_reference_markdown() {
     for (const auto& n : registry.names()) os << registry.find(n)->spec().reference_markdown();
   };
   os << "## Deck structure\n\n" << top_level_spec().reference_markdown() << block_spec().reference_markdown()
-     << solver_list_spec().reference_markdown() << output_list_spec().reference_markdown();
+     << solver_list_spec().reference_markdown() << output_list_spec().reference_markdown()
+     << restart_spec().reference_markdown();
   section("Discretizations", Registry<Discretization>::instance());
   section("Materials", Registry<Material>::instance());
   section("Damage models", Registry<DamageModel>::instance());
@@ -608,6 +677,7 @@ std::string component_reference(const std::string& name) {
   if (name == "Blocks" || name == "Block") return block_spec().reference();
   if (name == "Solver") return solver_list_spec().reference();
   if (name == "Output") return output_list_spec().reference();
+  if (name == "Restart") return restart_spec().reference();
   if (auto* v = OutputCatalogue::instance().find(name)) return v->name + "\n  " + v->doc + "\n";
   return "";
 }

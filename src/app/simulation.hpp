@@ -4,8 +4,11 @@
 #include "core/deck.hpp"
 #include "discretization/discretization.hpp"
 #include "io/exodus_output.hpp"
+#include "solvers/checkpointer.hpp"
 #include "solvers/scene.hpp"
 #include "solvers/solver.hpp"
+
+#include <optional>
 
 #include <memory>
 #include <string>
@@ -17,6 +20,8 @@ struct RunOptions {
   bool quiet = false;
   bool check_only = false;     // validate the deck (and mesh) and stop
   std::string output_dir;      // where output files go (default: the current directory)
+  bool restart = false;        // --restart: resume from the newest checkpoint (there must be one)
+  bool fresh = false;          // --fresh: ignore and remove existing checkpoints
 };
 
 class Simulation {
@@ -47,6 +52,8 @@ class Simulation {
   void build_models();
   void build_solvers_and_outputs();
   void build_scene();
+  RunIdentity identity() const;
+  void open_outputs();
 
   Deck deck_;
   RunOptions options_;
@@ -59,6 +66,9 @@ class Simulation {
   std::vector<SolverList> solvers_;
   std::vector<OutputList> output_lists_;
   std::vector<std::unique_ptr<ExodusOutput>> outputs_;
+  CheckpointSettings checkpoint_settings_;
+  std::unique_ptr<Checkpointer> checkpointer_;
+  std::optional<ResumePoint> resume_;
   double setup_seconds_ = 0, neighbor_seconds_ = 0;
 };
 

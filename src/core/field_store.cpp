@@ -70,6 +70,11 @@ void FieldStore::declare_bond_field(const std::string& name) {
     throw std::logic_error("bond field '" + name + "' declared after allocation");
   bond_fields_[name];
 }
+std::vector<std::string> FieldStore::bond_field_names() const {
+  std::vector<std::string> n;
+  for (const auto& kv : bond_fields_) n.push_back(kv.first);
+  return n;
+}
 void FieldStore::allocate_bonds(size_t num_bonds) {
   num_bonds_ = num_bonds;
   for (auto& kv : bond_fields_) kv.second.assign(num_bonds, 0.0f);

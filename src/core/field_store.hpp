@@ -39,6 +39,7 @@ class FieldStore {
   void declare_bond_field(const std::string& name);
   bool has_bond_field(const std::string& name) const { return bond_fields_.count(name) != 0; }
   size_t num_bond_fields() const { return bond_fields_.size(); }
+  std::vector<std::string> bond_field_names() const;
   void allocate_bonds(size_t num_bonds);
   float* bond(const std::string& name);
   const float* bond(const std::string& name) const;

@@ -28,6 +28,12 @@ class ExodusOutput {
 
   // Rank 0 creates the file and writes the mesh; collective.
   void open(const PointCloud& cloud, MPI_Comm comm);
+  // Collective. Continues an existing file after a restart: keeps its first `records` records
+  // (later ones, written after the checkpoint, are dropped by rewriting the file) and appends
+  // from there. When the file is missing, holds fewer records or other variables, a new file is
+  // opened instead (an existing one is first renamed to NAME.before_restart.e). Returns whether
+  // the file was continued.
+  bool open_continuing(const PointCloud& cloud, MPI_Comm comm, int records, int last_step);
   // Whether a record is due at `step`.
   bool due(int step) const {
     return frequency_ > 0 && step % frequency_ == 0 && step + 1 >= first_record_ && step + 1 <= last_record_;
@@ -39,8 +45,16 @@ class ExodusOutput {
   const std::string& file() const { return file_; }
   int frequency() const { return frequency_; }
   int records() const { return records_; }
+  int last_step() const { return last_step_; }
 
  private:
+  void prepare(const PointCloud& cloud, MPI_Comm comm);  // counts, file order (all ranks)
+  int create(const std::string& path);                   // rank 0: a new file with the mesh
+  std::vector<std::string> names_of(int kind) const;     // variable names as written, by kind
+  std::string continue_problem(int exo, int records);    // why `exo` cannot be continued, or ""
+  void copy_records(int from, int to, int records);      // rank 0
+
+  const PointCloud* cloud_ = nullptr;
   std::string file_;
   int frequency_;
   int first_record_, last_record_;

@@ -3,6 +3,7 @@
 // Register with KERF_REGISTER(Solver, "Verlet", Class).
 #include "core/registry.hpp"
 #include "io/exodus_output.hpp"
+#include "solvers/checkpointer.hpp"
 #include "solvers/scene.hpp"
 
 #include <memory>
@@ -18,6 +19,11 @@ struct RunControl {
   int first_step = 0;          // steps already taken by earlier solver lists
   double initial_time = 0, final_time = 0;
   bool first_solver = true;    // apply initial conditions and write the initial record
+  int solver_index = 0;        // this list's place in the deck (checkpoints record it)
+  Checkpointer* checkpoints = nullptr;  // always set by the app; writes only when asked
+  // Set when this list continues from a checkpoint: the scene's state is already restored; the
+  // solver goes on after resume->solver_step with the checkpoint's time step.
+  const RunPosition* resume = nullptr;
   // Filled by the solver:
   long long steps_taken = 0;
   double force_seconds = 0;    // wall time in internal-force evaluation

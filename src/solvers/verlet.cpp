@@ -30,10 +30,20 @@ class Verlet : public Solver {
 
   void run(Scene& s, RunControl& rc) override {
     const double stable = stable_time_step(s);
-    const double dt = (fixed_dt_ > 0 ? fixed_dt_ : stable) * safety_;
+    double dt = (fixed_dt_ > 0 ? fixed_dt_ : stable) * safety_;
+    if (rc.resume) {
+      // The checkpoint's step, so the time grid stays the same; the estimate may differ in the
+      // last bits when the rank count changed (sums over neighbors in another order).
+      if (std::abs(rc.resume->dt - dt) > 1e-10 * dt)
+        throw DeckError(path_, "the time step " + fmt(dt) + " s differs from the checkpoint's " + fmt(rc.resume->dt) + " s");
+      dt = rc.resume->dt;
+    }
     const double t0 = rc.initial_time;
     // Peridigm: nsteps = floor((final - initial) / dt).
     const long long nsteps = static_cast<long long>(std::floor((rc.final_time - t0) / dt));
+    if (rc.resume && rc.resume->solver_step > nsteps)
+      throw DeckError(path_, "the checkpoint is at step " + std::to_string(rc.resume->solver_step) + " of this list, which now has " +
+                                 std::to_string(nsteps) + " steps (Final Time lowered?)");
     const int n3 = 3 * s.dec.num_owned;
     double* u = s.fields.get(field::displacement);
     double* v = s.fields.get(field::velocity);
@@ -50,17 +60,21 @@ class Verlet : public Solver {
       s.compute_acceleration(t);
     };
 
-    if (rc.first_solver) {
+    const long long first = rc.resume ? rc.resume->solver_step + 1 : 1;
+    if (rc.first_solver && !rc.resume) {
       for (auto& c : s.conditions) c->apply_initial(bc, t0);
       s.set_current_position();
       force_timed(t0);
       rc.write_outputs(rc.first_step, t0);
     }
+    auto position = [&](long long step) {
+      return RunPosition{rc.solver_index, step, rc.first_step + static_cast<int>(step), t0 + step * dt, dt};
+    };
     Progress progress(rc.quiet || s.rank != 0, nsteps, static_cast<double>(s.global_bonds));
     if (s.rank == 0 && !rc.quiet)
       progress.note("Verlet: dt = " + fmt(dt) + " s (stable estimate " + fmt(stable) + " s), " +
                     std::to_string(nsteps) + " steps");
-    for (long long step = 1; step <= nsteps; ++step) {
+    for (long long step = first; step <= nsteps; ++step) {
       const double t_old = t0 + (step - 1) * dt, t_new = t0 + step * dt;
       for (int k = 0; k < n3; ++k) v[k] += half_dt * a[k];
       for (auto& c : s.conditions) c->set_velocity(bc, t_old, t_new);
@@ -78,21 +92,29 @@ class Verlet : public Solver {
       progress.update(step, t_new);
       // A signal may reach the ranks at different steps: they agree on it every 16 steps (every
       // step when serial), then write the completed step and stop together.
-      if (s.num_ranks == 1 || step % 16 == 0 || step == nsteps) {
+      const bool sync_point = s.num_ranks == 1 || step % 16 == 0 || step == nsteps;
+      rc.checkpoints->step_completed(position(step), sync_point);
+      if (sync_point) {
         int mine = interrupt_requested(), any = 0;
         MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, s.comm);
         if (any) {
           check_finite(s, step, t_new, dt, stable);
+          // The checkpoint first: it records the outputs without the extra record below, so a
+          // resumed run's files equal an uninterrupted run's.
+          const std::string checkpoint = rc.checkpoints->write(position(step));
           rc.write_outputs(global_step, t_new, true);
           progress.finish();
           throw Interrupted("interrupted after step " + std::to_string(step) + " of " + std::to_string(nsteps) +
-                            " (time " + fmt(t_new) + " s); every output holds the state up to that step");
+                            " (time " + fmt(t_new) + " s); every output holds the state up to that step; checkpoint " +
+                            checkpoint);
         }
       }
     }
-    rc.steps_taken += nsteps;
-    rc.first_step += static_cast<int>(nsteps);
     progress.finish();
+    // Peridigm writes its restart files at the end of every solver list.
+    if (rc.checkpoints->enabled()) rc.checkpoints->write(position(nsteps));
+    if (nsteps >= first) rc.steps_taken += nsteps - first + 1;
+    rc.first_step += static_cast<int>(nsteps);
   }
 
  private:
