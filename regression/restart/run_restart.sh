@@ -10,6 +10,7 @@
 #   ranks        2 ranks to half, resumed on 1 and on 3 ranks; 2 ranks split on 2 ranks
 #   corrupt      the newest checkpoint truncated / damaged: the previous one is used
 #   refuse       checkpoints of another deck, mesh or format version are refused, naming which
+#   minutes      a wall-clock interval writes checkpoints
 #   rerun        rerunning a finished deck does nothing; --fresh starts over
 set -u
 scenario=$1 kerf=$2 kerf_diff=$3 mpiexec=$4 work=$5
@@ -45,6 +46,8 @@ case "$scenario" in
     reference ref 1
     make_deck run "$half" && cd run && run 1 ring.yaml || fail "first half"
     ls checkpoints/checkpoint-000000268.nc > /dev/null || fail "no checkpoint at the end of the shortened list"
+    [ "$(ls checkpoints | tr '\n' ' ')" = "checkpoint-000000200.nc checkpoint-000000240.nc checkpoint-000000268.nc " ] ||
+      fail "Keep: 3 should leave the checkpoints of steps 200, 240 (interval 40) and 268 (end), found: $(ls checkpoints)"
     sed -i 's/Final Time: 4.5e-5/Final Time: 6.0e-5/' ring.yaml
     run 1 ring.yaml 2> second.log || { cat second.log; fail "second half"; }
     same ../ref/ring.e ring.e
@@ -168,6 +171,15 @@ EOF
     run 1 ring.yaml --restart 2> none.log
     rc=$?
     [ $rc -eq 2 ] && grep -q "no checkpoint in 'checkpoints' to resume from" none.log || { cat none.log; fail "--restart without a checkpoint (exit $rc)"; }
+    ;;
+  minutes)
+    # A wall-clock interval of 12 ms on a run of about a second: many checkpoints, none missed.
+    make_deck run 's/Interval Steps: 40/Interval Minutes: 0.0002/; s/Keep: 3/Keep: 1000/' && cd run
+    "$kerf" ring.yaml 2> run.log || { cat run.log; fail "run"; }
+    n=$(ls checkpoints | wc -l)
+    echo "$n checkpoints"
+    [ "$n" -ge 5 ] || fail "expected several checkpoints from a 0.0002-minute interval, found $n"
+    grep -q "wrote $n checkpoints in checkpoints" run.log || { cat run.log; fail "summary does not count $n checkpoints"; }
     ;;
   rerun)
     reference ref 1
