@@ -12,7 +12,8 @@ class DamageModel {
  public:
   virtual ~DamageModel() = default;
   virtual void declare_fields(FieldStore& fields) const {}
-  virtual void update_bond_damage(const BlockContext& block) = 0;
+  // Returns how many bonds it broke (contact rebuilds its pair lists when bonds break).
+  virtual long long update_bond_damage(const BlockContext& block) = 0;
 };
 
 }  // namespace kerf

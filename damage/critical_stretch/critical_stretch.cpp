@@ -25,9 +25,9 @@ class CriticalStretch : public DamageModel {
 
   void declare_fields(FieldStore& f) const override { f.declare_bond_field(field::bond_damage); }
 
-  void update_bond_damage(const BlockContext& b) override {
+  long long update_bond_damage(const BlockContext& b) override {
     FieldStore& f = *b.fields;
-    critical_stretch::break_bonds(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates),
+    return critical_stretch::break_bonds(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates),
                                   f.get(field::current_position), critical_stretch_, f.bond(field::bond_damage));
   }
 

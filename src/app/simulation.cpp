@@ -3,6 +3,7 @@
 #include "core/errors.hpp"
 #include "core/expression.hpp"
 #include "discretization/bond_filters.hpp"
+#include "io/block_data.hpp"
 
 #include <sys/resource.h>
 
@@ -85,6 +86,8 @@ ComponentSpec top_level_spec() {
       .sublist("Damage Models", "damage models by name")
       .sublist("Blocks", "which material, damage model and horizon each block uses", true)
       .sublist("Boundary Conditions", "initial and boundary conditions, node set definitions")
+      .sublist("Contact", "contact between points no intact bond joins: search radius, models, interactions")
+      .sublist("Compute Class Parameters", "deck-defined global output variables (Block_Data)")
       .allow_pattern([](const std::string& n) { return starts_with(n, "Solver"); }, "Solver...: solver lists, run in order")
       .allow_pattern([](const std::string& n) { return starts_with(n, "Output"); }, "Output...: output lists")
       .allow_pattern([](const std::string& n) { return n == "Restart"; },
@@ -92,7 +95,7 @@ ComponentSpec top_level_spec() {
 }
 
 const std::vector<std::string>& unsupported_top_level() {
-  static const std::vector<std::string> names = {"Contact", "Data Loader", "Compute Class Parameters",
+  static const std::vector<std::string> names = {"Data Loader",
                                                  "Compute", "Compute Class"};
   return names;
 }
@@ -240,6 +243,8 @@ void Simulation::build_solvers_and_outputs() {
   }
   if (solvers_.empty()) throw DeckError("Solver", "missing required Solver list");
 
+  if (p.isSublist("Compute Class Parameters"))
+    deck_variables_ = read_compute_classes(p.sublist("Compute Class Parameters"), "Compute Class Parameters");
   std::set<std::string> files;
   for (auto it = p.begin(); it != p.end(); ++it) {
     const std::string name = p.name(it);
@@ -250,17 +255,28 @@ void Simulation::build_solvers_and_outputs() {
     OutputList ol;
     ol.file = get_string(o, "Output Filename", name) + ".e";
     if (!options_.output_dir.empty() && ol.file[0] != '/') ol.file = options_.output_dir + "/" + ol.file;
-    if (!files.insert(ol.file).second)
-      throw DeckError(join_path(name, "Output Filename"), "two output lists write the same file '" + ol.file + "'");
+    if (!files.insert(ol.file).second) {
+      // Peridigm lets the first list have the file (a later one's records are lost); Kerf keeps
+      // both: a later list writes NAME-2.e, NAME-3.e, ... and says so.
+      const std::string taken = ol.file, stem = ol.file.substr(0, ol.file.size() - 2);
+      for (int k = 2; !files.insert(ol.file = stem + "-" + std::to_string(k) + ".e").second; ++k) {
+      }
+      if (rank_ == 0)
+        std::fprintf(stderr, "kerf: %s: '%s' is written by an earlier output list; this list writes '%s'\n",
+                     join_path(name, "Output Filename").c_str(), taken.c_str(), ol.file.c_str());
+    }
     ol.frequency = get_int(o, "Output Frequency", name);
     ol.first_record = get_int(o, "Initial Output Step", name);
     ol.last_record = get_int(o, "Final Output Step", name);
     Teuchos::ParameterList& vars = o.sublist("Output Variables");
-    const auto names = OutputCatalogue::instance().names();
+    auto names = OutputCatalogue::instance().names();
+    for (const auto& d : deck_variables_) names.push_back(d.variable.name);
     for (auto jt = vars.begin(); jt != vars.end(); ++jt) {
       const std::string v = vars.name(jt);
       const std::string vpath = join_path(join_path(name, "Output Variables"), v);
       const OutputVariable* ov = OutputCatalogue::instance().find(v);
+      for (const auto& d : deck_variables_)
+        if (d.variable.name == v) ov = &d.variable;
       if (!ov) throw DeckError(vpath, "unknown output variable" + did_you_mean_hint(v, names));
       if (get_bool(vars, v, join_path(name, "Output Variables"))) ol.variables.push_back(ov);
     }
@@ -352,6 +368,13 @@ void Simulation::build_scene() {
                       "horizon " + format_number(h) + " at point " + std::to_string(cloud.id[i]) + " of block '" +
                           cloud.block_names[cloud.block[i]] + "' must be a positive number");
     horizon[i] = h;
+  }
+
+  if (p.isSublist("Contact")) s.contact = std::make_unique<Contact>(p.sublist("Contact"), "Contact", cloud);
+  for (auto& d : deck_variables_) {
+    *d.block = cloud.block_index(d.block_name);
+    if (*d.block < 0)
+      throw DeckError(d.block_path, "the mesh has no block '" + d.block_name + "'" + did_you_mean_hint(d.block_name, cloud.block_names));
   }
 
   // Node sets: mesh node sets, and "... Node Set" definitions in Boundary Conditions.
@@ -460,6 +483,7 @@ void Simulation::build_scene() {
   }
   for (auto& c : s.conditions) s.has_body_force = s.has_body_force || c->needs_body_force();
   if (s.has_body_force) f.declare({field::body_force, 3});
+  if (s.contact) f.declare({"Contact_Force_Density", 3});
   for (const auto& ol : output_lists_)
     for (const auto* v : ol.variables) {
       for (const auto& d : v->declares) {
@@ -530,6 +554,8 @@ void Simulation::build_scene() {
     std::vector<long long> gids(s.dec.cloud_index.begin(), s.dec.cloud_index.end());
     return gids;
   }(), s.dec.num_owned);
+  s.horizon_of_cloud = std::move(horizon);
+  if (s.contact) s.contact->bind(s);
   s.initialize_models();
 }
 
@@ -618,6 +644,10 @@ void Simulation::run() {
                  force_max > 0 ? updates / force_max : 0.0, force_max > 0 ? updates / force_max / scene_->num_ranks : 0.0,
                  bond_bytes_total / bonds, rss_total_kb / 1024.0);
     for (const auto& o : outputs_) std::fprintf(stderr, "kerf: wrote %s (%d records)\n", o->file().c_str(), o->records());
+    if (scene_->contact)
+      std::fprintf(stderr, "kerf: contact: %lld pairs listed on rank 0, %lld list rebuilds (%.3f s), contact total %.3f s\n",
+                   scene_->contact->pairs(), scene_->contact->rebuilds(), scene_->contact->search_seconds(),
+                   scene_->contact->seconds());
     if (checkpointer_->written() > 0)
       std::fprintf(stderr, "kerf: wrote %d checkpoint%s in %s (%.3f s)\n", checkpointer_->written(),
                    checkpointer_->written() > 1 ? "s" : "", checkpoint_settings_.directory.c_str(), checkpointer_->seconds());
@@ -636,6 +666,7 @@ std::string component_catalogue() {
   list("Damage models", Registry<DamageModel>::instance().names());
   list("Boundary conditions", Registry<BoundaryCondition>::instance().names());
   list("Solvers", Registry<Solver>::instance().names());
+  list("Contact models", Registry<ContactModel>::instance().names());
   list("Output variables", OutputCatalogue::instance().names());
   return os.str();
 }
@@ -651,12 +682,14 @@ std::string parameter_reference_markdown() {
   };
   os << "## Deck structure\n\n" << top_level_spec().reference_markdown() << block_spec().reference_markdown()
      << solver_list_spec().reference_markdown() << output_list_spec().reference_markdown()
-     << restart_spec().reference_markdown();
+     << restart_spec().reference_markdown() << Contact::spec().reference_markdown()
+     << block_data_spec().reference_markdown();
   section("Discretizations", Registry<Discretization>::instance());
   section("Materials", Registry<Material>::instance());
   section("Damage models", Registry<DamageModel>::instance());
   section("Boundary and initial conditions", Registry<BoundaryCondition>::instance());
   section("Solvers", Registry<Solver>::instance());
+  section("Contact models", Registry<ContactModel>::instance());
   os << "## Output variables\n\n| variable | kind | meaning |\n|---|---|---|\n";
   for (const auto& n : OutputCatalogue::instance().names()) {
     const OutputVariable* v = OutputCatalogue::instance().find(n);
@@ -674,10 +707,13 @@ std::string component_reference(const std::string& name) {
   if (auto* e = Registry<DamageModel>::instance().find(name)) return e->spec().reference();
   if (auto* e = Registry<BoundaryCondition>::instance().find(name)) return e->spec().reference();
   if (auto* e = Registry<Solver>::instance().find(name)) return e->spec().reference();
+  if (auto* e = Registry<ContactModel>::instance().find(name)) return e->spec().reference();
   if (name == "Blocks" || name == "Block") return block_spec().reference();
   if (name == "Solver") return solver_list_spec().reference();
   if (name == "Output") return output_list_spec().reference();
   if (name == "Restart") return restart_spec().reference();
+  if (name == "Contact") return Contact::spec().reference();
+  if (name == "Block_Data" || name == "Compute Class Parameters") return block_data_spec().reference();
   if (auto* v = OutputCatalogue::instance().find(name)) return v->name + "\n  " + v->doc + "\n";
   return "";
 }

@@ -3,6 +3,7 @@
 // order and writes the outputs. The only place that knows every part.
 #include "core/deck.hpp"
 #include "discretization/discretization.hpp"
+#include "io/block_data.hpp"
 #include "io/exodus_output.hpp"
 #include "solvers/checkpointer.hpp"
 #include "solvers/scene.hpp"
@@ -66,6 +67,7 @@ class Simulation {
   std::vector<SolverList> solvers_;
   std::vector<OutputList> output_lists_;
   std::vector<std::unique_ptr<ExodusOutput>> outputs_;
+  std::vector<DeckOutputVariable> deck_variables_;  // Compute Class Parameters
   CheckpointSettings checkpoint_settings_;
   std::unique_ptr<Checkpointer> checkpointer_;
   std::optional<ResumePoint> resume_;

@@ -257,10 +257,13 @@ void ExodusOutput::write(int step, double time, const OutputContext& ctx, bool f
   int nodal_index = 0, element_index = 0;
   for (const auto* v : vars_) {
     if (v->kind == OutputVariable::Kind::Global) {
-      double mine = 0, sum = 0;
+      double mine = 0, all = 0;
       v->compute(ctx, &mine);
-      MPI_Reduce(&mine, &sum, 1, MPI_DOUBLE, MPI_SUM, 0, comm_);
-      globals.push_back(sum);
+      const MPI_Op op = v->reduce == OutputVariable::Reduce::Min   ? MPI_MIN
+                        : v->reduce == OutputVariable::Reduce::Max ? MPI_MAX
+                                                                   : MPI_SUM;
+      MPI_Reduce(&mine, &all, 1, MPI_DOUBLE, op, 0, comm_);
+      globals.push_back(all);
       continue;
     }
     local.assign(static_cast<size_t>(owned) * v->components, 0.0);

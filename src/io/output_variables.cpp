@@ -139,6 +139,22 @@ OutputVariable kinetic_energy() {
   return v;
 }
 
+// Peridigm's Kinetic_Energy: the point's own share.
+OutputVariable point_kinetic_energy() {
+  OutputVariable v;
+  v.name = "Kinetic_Energy";
+  v.doc = "kinetic energy of the point, rho |v|^2 V / 2 (J)";
+  v.compute = [](const OutputContext& c, double* out) {
+    const double* vel = c.fields->get(field::velocity);
+    const double* rho = c.fields->get(field::density);
+    const double* vol = c.fields->get(field::volume);
+    for (int i = 0; i < c.dec->num_owned; ++i)
+      out[i] = 0.5 * rho[i] * vol[i] *
+               (vel[3 * i] * vel[3 * i] + vel[3 * i + 1] * vel[3 * i + 1] + vel[3 * i + 2] * vel[3 * i + 2]);
+  };
+  return v;
+}
+
 OutputVariable strain_energy() {
   OutputVariable v;
   v.name = "Global_Strain_Energy";
@@ -160,6 +176,7 @@ KERF_REGISTER_OUTPUT(field_copy("Displacement", Kind::Nodal, 3, "displacement u 
 KERF_REGISTER_OUTPUT(field_copy("Velocity", Kind::Nodal, 3, "velocity (m/s)"))
 KERF_REGISTER_OUTPUT(acceleration())
 KERF_REGISTER_OUTPUT(field_copy("Force_Density", Kind::Nodal, 3, "internal force per unit volume (N/m^3)"))
+KERF_REGISTER_OUTPUT(field_copy("Contact_Force_Density", Kind::Nodal, 3, "contact force per unit volume (N/m^3)"))
 KERF_REGISTER_OUTPUT(force())
 KERF_REGISTER_OUTPUT(field_copy("Volume", Kind::Element, 1, "point volume (m^3)"))
 KERF_REGISTER_OUTPUT(radius())
@@ -172,6 +189,7 @@ KERF_REGISTER_OUTPUT(proc_num())
 KERF_REGISTER_OUTPUT(number_of_neighbors())
 KERF_REGISTER_OUTPUT(damage())
 KERF_REGISTER_OUTPUT(kinetic_energy())
+KERF_REGISTER_OUTPUT(point_kinetic_energy())
 KERF_REGISTER_OUTPUT(strain_energy())
 
 }  // namespace kerf

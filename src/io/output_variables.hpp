@@ -31,9 +31,11 @@ struct OutputVariable {
   std::vector<FieldSpec> declares;    // fields to declare when requested (produced by a model)
   std::vector<std::string> requires_fields;  // fields that must exist (produced elsewhere)
   std::string doc;
-  // Nodal/Element: fill components * num_owned values. Global: fill one value, this rank's part of
-  // a sum over ranks.
+  // Nodal/Element: fill components * num_owned values. Global: fill one value, this rank's part,
+  // combined over ranks by `reduce`.
   std::function<void(const OutputContext&, double* out)> compute;
+  enum class Reduce { Sum, Min, Max };
+  Reduce reduce = Reduce::Sum;
 };
 
 class OutputCatalogue {

@@ -43,9 +43,10 @@ void Scene::set_current_position() {
 void Scene::evaluate_internal_force(double dt) {
   if (halo)
     for (const auto& name : halo_fields) halo->import(fields.get(name), fields.spec(name).components);
+  long long broken = 0;
   if (has_damage)
     for (auto& b : blocks)
-      if (b.damage) b.damage->update_bond_damage(context(b, dt));
+      if (b.damage) broken += b.damage->update_bond_damage(context(b, dt));
   for (const auto& name : summed_fields) {
     double* a = fields.get(name);
     std::fill(a, a + fields.spec(name).components * static_cast<size_t>(dec.num_local), 0.0);
@@ -53,6 +54,7 @@ void Scene::evaluate_internal_force(double dt) {
   for (auto& b : blocks) b.material->compute_force(context(b, dt));
   if (halo)
     for (const auto& name : summed_fields) halo->sum_into_owners(fields.get(name), fields.spec(name).components);
+  if (contact) contact->compute(*this, broken > 0);
 }
 
 void Scene::compute_acceleration(double t) {
@@ -64,9 +66,10 @@ void Scene::compute_acceleration(double t) {
     std::fill(s.body_force, s.body_force + 3 * static_cast<size_t>(dec.num_owned), 0.0);
     for (auto& c : conditions) c->apply_body_force(s, t);
   }
+  const double* fc = contact ? fields.get("Contact_Force_Density") : nullptr;
   for (int i = 0; i < dec.num_owned; ++i)
     for (int d = 0; d < 3; ++d)
-      a[3 * i + d] = (f[3 * i + d] + (has_body_force ? s.body_force[3 * i + d] : 0.0)) / rho[i];
+      a[3 * i + d] = (f[3 * i + d] + (fc ? fc[3 * i + d] : 0.0) + (has_body_force ? s.body_force[3 * i + d] : 0.0)) / rho[i];
 }
 
 }  // namespace kerf

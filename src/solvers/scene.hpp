@@ -3,6 +3,7 @@
 // blocks with their material and damage models, the boundary conditions, and the halo.
 // Built by the app (src/app/simulation.cpp); solvers see models only through their interfaces.
 #include "bc/boundary_condition.hpp"
+#include "contact/contact.hpp"
 #include "core/field_store.hpp"
 #include "core/halo.hpp"
 #include "core/influence_function.hpp"
@@ -43,6 +44,8 @@ class Scene {
   std::vector<std::unique_ptr<Material>> materials;
   std::vector<std::unique_ptr<DamageModel>> damage_models;
   std::vector<std::unique_ptr<BoundaryCondition>> conditions;
+  std::unique_ptr<Contact> contact;  // null when the deck has no Contact list
+  std::vector<double> horizon_of_cloud;  // every cloud point's horizon (contact needs ghosts')
   bool has_damage = false;
   bool has_body_force = false;
   long long global_bonds = 0;    // directed bonds over all ranks
@@ -57,9 +60,9 @@ class Scene {
   void set_current_position();
   // Imports the halo fields (y, set by the solver on owned points, and whatever models declared),
   // updates damage, then computes the internal force density on owned points (the accumulated
-  // fields' ghost contributions summed in).
+  // fields' ghost contributions summed in), and the contact force density when there is contact.
   void evaluate_internal_force(double dt);
-  // a = (f + b) / rho on owned points, with body forces at time t.
+  // a = (f + f_contact + b) / rho on owned points, with body forces at time t.
   void compute_acceleration(double t);
   // Number of directed bond evaluations one force evaluation performs on this rank.
   size_t local_bonds() const { return dec.bonds.num_bonds(); }

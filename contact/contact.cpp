@@ -1,0 +1,343 @@
+#include "contact/contact.hpp"
+
+#include "core/errors.hpp"
+#include "core/halo.hpp"
+#include "solvers/scene.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+namespace kerf {
+
+namespace {
+
+const std::string kContactForce = "Contact_Force_Density";
+
+// Points binned into cubic cells of side `cell` over their bounding box (counting sort): the
+// points of cell c are order[start[c] .. start[c+1]).
+struct CellList {
+  double lo[3] = {0, 0, 0};
+  double cell = 1;
+  long long n[3] = {1, 1, 1};
+  std::vector<int> start, order;
+
+  long long coord(double x, int d) const {
+    return std::clamp(static_cast<long long>(std::floor((x - lo[d]) / cell)), 0LL, n[d] - 1);
+  }
+  void build(const std::vector<double>& pos, double cell_size) {
+    const size_t np = pos.size() / 3;
+    cell = cell_size;
+    double hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (int d = 0; d < 3; ++d) lo[d] = INFINITY;
+    for (size_t p = 0; p < np; ++p)
+      for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], pos[3 * p + d]), hi[d] = std::max(hi[d], pos[3 * p + d]);
+    // Cap the cell count (a few far-flung fragments must not make the grid huge): cells grow instead.
+    for (;;) {
+      long long total = 1;
+      for (int d = 0; d < 3; ++d) {
+        n[d] = np ? std::max(1LL, static_cast<long long>(std::floor((hi[d] - lo[d]) / cell)) + 1) : 1;
+        total *= n[d];
+      }
+      if (total <= std::max<long long>(64, 4 * static_cast<long long>(np))) break;
+      cell *= 2;
+    }
+    std::vector<long long> key(np);
+    start.assign(n[0] * n[1] * n[2] + 1, 0);
+    for (size_t p = 0; p < np; ++p) {
+      key[p] = coord(pos[3 * p], 0) + n[0] * (coord(pos[3 * p + 1], 1) + n[1] * coord(pos[3 * p + 2], 2));
+      ++start[key[p] + 1];
+    }
+    std::partial_sum(start.begin(), start.end(), start.begin());
+    order.resize(np);
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (size_t p = 0; p < np; ++p) order[fill[key[p]]++] = static_cast<int>(p);
+  }
+  // Calls visit(q) for every point q in the cells within `radius` of x (a superset of the ball).
+  template <class F>
+  void near(const double* x, double radius, F&& visit) const {
+    long long a[3], b[3];
+    for (int d = 0; d < 3; ++d) a[d] = coord(x[d] - radius, d), b[d] = coord(x[d] + radius, d);
+    for (long long k = a[2]; k <= b[2]; ++k)
+      for (long long j = a[1]; j <= b[1]; ++j)
+        for (long long i = a[0]; i <= b[0]; ++i) {
+          const long long c = i + n[0] * (j + n[1] * k);
+          for (int s = start[c]; s < start[c + 1]; ++s) visit(order[s]);
+        }
+  }
+};
+
+}  // namespace
+
+ComponentSpec Contact::spec() {
+  return ComponentSpec("Contact", "contact between points that no intact bond joins (Peridigm's Contact list)")
+      .required_double("Search Radius", "m",
+                       "pairs closer than this are listed; more than the largest Contact Radius (the difference is the "
+                       "skin: the list is rebuilt once a point has moved half of it)",
+                       0.0, true)
+      .optional_int("Search Frequency", 0,
+                    "accepted for Peridigm decks: Kerf rebuilds the list when points have moved, not every N steps")
+      .optional_bool("Verbose", false, "accepted for Peridigm decks")
+      .optional_bool("Only Listed Interactions", false,
+                     "true: only the block pairs of Interactions touch; false (Peridigm): every pair of blocks touches, "
+                     "pairs without an interaction with the first model")
+      .optional_string("Broken Bonds", "Shield",
+                       "Shield (Peridigm): two points once bonded never touch; Touch: after their bond broke they touch "
+                       "when pressed closer than their reference distance (crack faces, fragments of one block)",
+                       {"Shield", "Touch"})
+      .sublist("Models", "contact models by name", true)
+      .sublist("Interactions", "which block pairs touch, each with its contact model", true);
+}
+
+Contact::Contact(Teuchos::ParameterList& list, const std::string& path, const PointCloud& cloud) {
+  spec().check(list, path);
+  search_radius_ = get_double(list, "Search Radius", path);
+  broken_bonds_touch_ = get_string(list, "Broken Bonds", path) == "Touch";
+  Teuchos::ParameterList& models = list.sublist("Models");
+  const std::string models_path = join_path(path, "Models");
+  std::vector<std::string> model_names;
+  for (auto it = models.begin(); it != models.end(); ++it) {
+    const std::string name = models.name(it), mpath = join_path(models_path, name);
+    if (!models.isSublist(name)) throw DeckError(mpath, "expected a parameter list describing one contact model");
+    Teuchos::ParameterList& m = models.sublist(name);
+    const std::string type = get_string(m, "Contact Model", mpath);
+    const auto* entry = Registry<ContactModel>::instance().find(type);
+    if (!entry)
+      throw DeckError(join_path(mpath, "Contact Model"), "unknown contact model '" + type + "'" +
+                                                             did_you_mean_hint(type, Registry<ContactModel>::instance().names()));
+    entry->spec().check(m, mpath);
+    models_.push_back({name, entry->make(m, mpath)});
+    model_names.push_back(name);
+  }
+  if (models_.empty()) throw DeckError(models_path, "no contact model defined");
+  double largest = 0;
+  for (const auto& m : models_) largest = std::max(largest, m.model->contact_radius());
+  if (!(search_radius_ > largest))
+    throw DeckError(join_path(path, "Search Radius"),
+                    "value " + format_number(search_radius_) + " must be larger than the largest Contact Radius " +
+                        format_number(largest) + " (the difference is the skin of the contact search)");
+  skin_ = search_radius_ - largest;
+
+  num_blocks_ = static_cast<int>(cloud.block_names.size());
+  interaction_.assign(static_cast<size_t>(num_blocks_) * num_blocks_, -1);
+  participates_.assign(num_blocks_, 0);
+  Teuchos::ParameterList& inter = list.sublist("Interactions");
+  const std::string ipath = join_path(path, "Interactions");
+  auto model_of = [&](Teuchos::ParameterList& l, const std::string& p) {
+    const std::string name = get_string(l, "Contact Model", p);
+    for (size_t k = 0; k < models_.size(); ++k)
+      if (models_[k].name == name) return static_cast<int>(k);
+    throw DeckError(join_path(p, "Contact Model"), "no contact model named '" + name + "' in Models" +
+                                                       did_you_mean_hint(name, model_names));
+  };
+  auto set = [&](int a, int b, int m) {
+    interaction_[a * num_blocks_ + b] = interaction_[b * num_blocks_ + a] = m;
+    participates_[a] = participates_[b] = 1;
+  };
+  // General and self contact first, so that a named pair overrides them.
+  const ComponentSpec general = ComponentSpec("Interaction", "an interaction for all block pairs")
+                                    .required_string("Contact Model", "a contact model name from Models");
+  for (const char* which : {"General Contact", "Self Contact"}) {
+    if (!inter.isSublist(which)) continue;
+    const std::string p = join_path(ipath, which);
+    general.check(inter.sublist(which), p);
+    const int m = model_of(inter.sublist(which), p);
+    for (int a = 0; a < num_blocks_; ++a)
+      for (int b = 0; b < num_blocks_; ++b)
+        if ((a != b) == (std::string(which) == "General Contact")) set(a, b, m);
+  }
+  const ComponentSpec pair = ComponentSpec("Interaction", "an interaction between two blocks")
+                                 .required_string("First Block", "a mesh block name")
+                                 .required_string("Second Block", "a mesh block name (the same for self contact)")
+                                 .required_string("Contact Model", "a contact model name from Models");
+  std::vector<int> named(static_cast<size_t>(num_blocks_) * num_blocks_, 0);
+  for (auto it = inter.begin(); it != inter.end(); ++it) {
+    const std::string name = inter.name(it), p = join_path(ipath, name);
+    if (name == "General Contact" || name == "Self Contact") continue;
+    if (!inter.isSublist(name)) throw DeckError(p, "expected an interaction list (First Block, Second Block, Contact Model)");
+    Teuchos::ParameterList& l = inter.sublist(name);
+    pair.check(l, p);
+    int ab[2];
+    const char* keys[2] = {"First Block", "Second Block"};
+    for (int k = 0; k < 2; ++k) {
+      const std::string b = get_string(l, keys[k], p);
+      ab[k] = cloud.block_index(b);
+      if (ab[k] < 0)
+        throw DeckError(join_path(p, keys[k]), "the mesh has no block '" + b + "'" + did_you_mean_hint(b, cloud.block_names));
+    }
+    if (named[ab[0] * num_blocks_ + ab[1]]++)
+      throw DeckError(p, "a second interaction for the blocks '" + cloud.block_names[ab[0]] + "' and '" +
+                             cloud.block_names[ab[1]] + "'");
+    named[ab[1] * num_blocks_ + ab[0]] = 1;
+    set(ab[0], ab[1], model_of(l, p));
+  }
+  // Peridigm's contact acts between every pair of blocks with its first model, whatever the
+  // interactions say; listed interactions keep their own models.
+  if (!get_bool(list, "Only Listed Interactions", path))
+    for (int a = 0; a < num_blocks_; ++a)
+      for (int b = 0; b < num_blocks_; ++b)
+        if (interaction_[a * num_blocks_ + b] < 0) set(a, b, 0);
+}
+
+Contact::~Contact() = default;
+
+void Contact::bind(Scene& s) {
+  num_owned_ = s.dec.num_owned;
+  y_at_build_.assign(3 * static_cast<size_t>(num_owned_), 0.0);
+}
+
+void Contact::rebuild(Scene& s) {
+  const auto start = std::chrono::steady_clock::now();
+  const PointCloud& cloud = s.cloud;
+  const double* y = s.fields.get(field::current_position);
+  const int owned = s.dec.num_owned;
+  // Every rank needs the current positions of the contact points near its own: gathered whole
+  // (simple and exact; the cost is one allgather per rebuild).
+  std::vector<long long> cloud_of;  // gathered point -> cloud index
+  std::vector<double> pos;          // gathered positions
+  {
+    std::vector<long long> mine_c;
+    std::vector<double> mine_y;
+    for (int i = 0; i < owned; ++i)
+      if (participates_[cloud.block[s.dec.cloud_index[i]]]) {
+        mine_c.push_back(s.dec.cloud_index[i]);
+        mine_y.insert(mine_y.end(), y + 3 * i, y + 3 * i + 3);
+      }
+    if (s.num_ranks == 1) {
+      cloud_of.swap(mine_c);
+      pos.swap(mine_y);
+    } else {
+      int n = static_cast<int>(mine_c.size());
+      std::vector<int> counts(s.num_ranks), displs(s.num_ranks, 0), counts3(s.num_ranks), displs3(s.num_ranks, 0);
+      MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, s.comm);
+      std::partial_sum(counts.begin(), counts.end() - 1, displs.begin() + 1);
+      for (int r = 0; r < s.num_ranks; ++r) counts3[r] = 3 * counts[r], displs3[r] = 3 * displs[r];
+      cloud_of.resize(displs.back() + counts.back());
+      pos.resize(3 * cloud_of.size());
+      MPI_Allgatherv(mine_c.data(), n, MPI_LONG_LONG, cloud_of.data(), counts.data(), displs.data(), MPI_LONG_LONG, s.comm);
+      MPI_Allgatherv(mine_y.data(), 3 * n, MPI_DOUBLE, pos.data(), counts3.data(), displs3.data(), MPI_DOUBLE, s.comm);
+    }
+  }
+  CellList cells;
+  cells.build(pos, search_radius_);
+
+  // Local index of each gathered point: owned points keep theirs, others become ghosts.
+  std::vector<int> local_of_cloud_owned(cloud.size(), -1);
+  for (int i = 0; i < owned; ++i) local_of_cloud_owned[s.dec.cloud_index[i]] = i;
+  std::vector<int> ghost_of(cloud_of.size(), -1);
+  ghost_cloud_.clear();
+  // Intact bonds shield a pair: marked per point while its candidates are examined.
+  std::vector<int> shielded(cloud.size(), -1), broken_mark(cloud.size(), -1);
+  std::vector<double> broken_xi(cloud.size(), 0.0);
+  const double* x = s.fields.get(field::coordinates);
+  const float* damage = s.fields.has_bond_field(field::bond_damage) ? s.fields.bond(field::bond_damage) : nullptr;
+  const auto& nb = s.dec.bonds;
+  const double r2 = search_radius_ * search_radius_;
+  const size_t nm = models_.size();
+  offsets_.assign(nm, std::vector<int>(owned + 1, 0));
+  partners_.assign(nm, {});
+  reach_.assign(nm, {});
+  std::vector<std::pair<long long, int>> found;  // (cloud index, gathered index) of one point's partners
+  partners_all_ = 0;
+  for (int i = 0; i < owned; ++i) {
+    const long long ci = s.dec.cloud_index[i];
+    const int bi = cloud.block[ci];
+    for (size_t m = 0; m < nm; ++m) offsets_[m][i + 1] = offsets_[m][i];
+    if (!participates_[bi]) continue;
+    for (int b = nb.offsets[i]; b < nb.offsets[i + 1]; ++b) {
+      const int j = nb.neighbors[b];
+      const long long cj = s.dec.cloud_index[j];
+      if (!broken_bonds_touch_ || !damage || damage[b] < 1.0f) {
+        shielded[cj] = i;
+      } else {
+        broken_mark[cj] = i;
+        const double d0 = x[3 * j] - x[3 * i], d1 = x[3 * j + 1] - x[3 * i + 1], d2 = x[3 * j + 2] - x[3 * i + 2];
+        broken_xi[cj] = std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
+      }
+    }
+    found.clear();
+    const double* yi = y + 3 * i;
+    cells.near(yi, search_radius_, [&](int q) {
+      const long long cq = cloud_of[q];
+      if (cq == ci || shielded[cq] == i || interaction_[bi * num_blocks_ + cloud.block[cq]] < 0) return;
+      const double e0 = pos[3 * q] - yi[0], e1 = pos[3 * q + 1] - yi[1], e2 = pos[3 * q + 2] - yi[2];
+      if (e0 * e0 + e1 * e1 + e2 * e2 < r2) found.emplace_back(cq, q);
+    });
+    std::sort(found.begin(), found.end());  // cloud order: sums independent of the build
+    for (const auto& [cq, q] : found) {
+      int local = local_of_cloud_owned[cq];
+      if (local < 0) {
+        if (ghost_of[q] < 0) {
+          ghost_of[q] = owned + static_cast<int>(ghost_cloud_.size());
+          ghost_cloud_.push_back(cq);
+        }
+        local = ghost_of[q];
+      }
+      const int m = interaction_[bi * num_blocks_ + cloud.block[cq]];
+      partners_[m].push_back(local);
+      reach_[m].push_back(broken_mark[cq] == i ? broken_xi[cq] : INFINITY);
+      ++offsets_[m][i + 1];
+    }
+    partners_all_ += found.size();
+  }
+
+  const size_t nlocal = owned + ghost_cloud_.size();
+  y_.assign(3 * nlocal, 0.0);
+  v_.assign(3 * nlocal, 0.0);
+  force_.assign(3 * static_cast<size_t>(owned), 0.0);
+  volume_.resize(nlocal);
+  horizon_.resize(nlocal);
+  const double* h = s.fields.get(field::horizon);
+  for (int i = 0; i < owned; ++i) volume_[i] = cloud.volume[s.dec.cloud_index[i]], horizon_[i] = h[i];
+  for (size_t g = 0; g < ghost_cloud_.size(); ++g) {
+    volume_[owned + g] = cloud.volume[ghost_cloud_[g]];
+    horizon_[owned + g] = s.horizon_of_cloud[ghost_cloud_[g]];
+  }
+  if (s.num_ranks > 1) {
+    std::vector<long long> gids(s.dec.cloud_index.begin(), s.dec.cloud_index.begin() + owned);
+    gids.insert(gids.end(), ghost_cloud_.begin(), ghost_cloud_.end());
+    halo_ = std::make_unique<Halo>(s.comm, gids, owned);
+  }
+  std::copy(y, y + 3 * owned, y_at_build_.begin());
+  built_ = true;
+  ++rebuilds_;
+  search_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void Contact::compute(Scene& s, bool bonds_broke) {
+  const auto start = std::chrono::steady_clock::now();
+  const double* y = s.fields.get(field::current_position);
+  const double* v = s.fields.get(field::velocity);
+  const int owned = s.dec.num_owned;
+  // Rebuild when any point may have closed the skin: each of two points moving less than half
+  // of it keeps every pair that can touch inside the search radius.
+  int need = !built_ || (bonds_broke && broken_bonds_touch_);
+  if (!need) {
+    const double limit2 = 0.25 * skin_ * skin_;
+    for (int i = 0; i < owned && !need; ++i) {
+      const double d0 = y[3 * i] - y_at_build_[3 * i], d1 = y[3 * i + 1] - y_at_build_[3 * i + 1],
+                   d2 = y[3 * i + 2] - y_at_build_[3 * i + 2];
+      need = d0 * d0 + d1 * d1 + d2 * d2 > limit2;
+    }
+  }
+  if (s.num_ranks > 1) MPI_Allreduce(MPI_IN_PLACE, &need, 1, MPI_INT, MPI_MAX, s.comm);
+  if (need) rebuild(s);
+
+  std::copy(y, y + 3 * owned, y_.begin());
+  std::copy(v, v + 3 * owned, v_.begin());
+  if (halo_) {
+    halo_->import(y_.data(), 3);
+    halo_->import(v_.data(), 3);
+  }
+  std::fill(force_.begin(), force_.end(), 0.0);
+  const ContactPoints pts{owned, y_.data(), v_.data(), volume_.data(), horizon_.data()};
+  for (size_t m = 0; m < models_.size(); ++m)
+    if (!partners_[m].empty())
+      models_[m].model->add_force(pts, offsets_[m].data(), partners_[m].data(), reach_[m].data(), force_.data());
+  double* fc = s.fields.get(kContactForce);
+  std::copy(force_.begin(), force_.end(), fc);
+  seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace kerf

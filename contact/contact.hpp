@@ -1,0 +1,84 @@
+#pragma once
+// Contact: the deck's `Contact` list (Peridigm's grammar) and the search that feeds the contact
+// models their pairs.
+//
+// Which pairs: two points that no bond joins (`Broken Bonds: Shield`, Peridigm's rule: a broken
+// bond still keeps its points apart) or no intact bond joins (`Broken Bonds: Touch`: the pair
+// touches again once pressed closer than its reference distance, so crack faces and fragments of
+// one block do not pass through each other), whose blocks interact. `Interactions`:
+// `General Contact` between different blocks, `Self Contact` within a block, named `First
+// Block`/`Second Block` pairs; each uses its own `Contact Model` (Peridigm uses the first model
+// for every pair). Like Peridigm, every other block pair touches too, with the first model,
+// unless `Only Listed Interactions` is true.
+//
+// The search: a Verlet list. Every pair closer than `Search Radius` is listed, from a cell list
+// of the current positions; the list is rebuilt only when some point has moved more than half of
+// the skin (Search Radius minus the largest Contact Radius) since the last build, or bonds broke.
+// Until then every pair that can reach its contact radius is in the list, so the forces do not
+// depend on when the list was built. Each point's partners are kept in cloud order, so the
+// forces are also the same on any rank count and after a restart.
+#include "contact/contact_model.hpp"
+#include "discretization/point_cloud.hpp"
+
+#include <Teuchos_ParameterList.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace kerf {
+
+class Scene;
+class Halo;
+
+class Contact {
+ public:
+  static ComponentSpec spec();
+  // Checks the list (models, interactions against the mesh's blocks) and makes the models.
+  Contact(Teuchos::ParameterList& list, const std::string& path, const PointCloud& cloud);
+  ~Contact();
+
+  // Once the scene is built: the field store has Contact_Force_Density.
+  void bind(Scene& scene);
+  // Collective. Contact_Force_Density of the owned points at the scene's current y and v.
+  // `bonds_broke`: some bond broke since the last call (with Broken Bonds: Touch, the list is rebuilt).
+  void compute(Scene& scene, bool bonds_broke);
+
+  double search_radius() const { return search_radius_; }
+  // Figures for the run summary.
+  long long rebuilds() const { return rebuilds_; }
+  double seconds() const { return seconds_; }
+  double search_seconds() const { return search_seconds_; }
+  long long pairs() const { return static_cast<long long>(partners_all_); }
+
+ private:
+  struct Model {
+    std::string name;
+    std::unique_ptr<ContactModel> model;
+  };
+  void rebuild(Scene& scene);
+
+  std::vector<Model> models_;
+  std::vector<int> interaction_;  // [block a * blocks + block b]: model index, -1 none
+  int num_blocks_ = 0;
+  double search_radius_ = 0, skin_ = 0;
+  bool broken_bonds_touch_ = false;
+  std::vector<char> participates_;  // per block
+
+  // The contact points: owned points, then ghosts (cloud indices in ghost_cloud_).
+  int num_owned_ = 0;
+  std::vector<long long> ghost_cloud_;
+  std::vector<double> y_, v_, volume_, horizon_;
+  std::unique_ptr<Halo> halo_;
+  // Pair lists, one CSR over owned points per model.
+  std::vector<std::vector<int>> offsets_, partners_;
+  std::vector<std::vector<double>> reach_;  // per pair: |xi| of a broken bond, else +infinity
+  std::vector<double> force_;        // contact force density of the contact points (3 each)
+  std::vector<double> y_at_build_;   // owned positions when the list was built
+  bool built_ = false;
+  long long rebuilds_ = 0;
+  size_t partners_all_ = 0;
+  double seconds_ = 0, search_seconds_ = 0;
+};
+
+}  // namespace kerf

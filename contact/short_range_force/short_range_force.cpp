@@ -1,0 +1,41 @@
+// `Short Range Force`: Peridigm's contact model (short_range_force_kernels.hpp).
+#include "contact/contact_model.hpp"
+#include "contact/short_range_force/short_range_force_kernels.hpp"
+
+namespace kerf {
+
+namespace {
+
+class ShortRangeForce : public ContactModel {
+ public:
+  static ComponentSpec spec() {
+    return ComponentSpec("Short Range Force",
+                         "points closer than the contact radius repel like compressed PMB bonds, with Coulomb friction")
+        .required_string("Contact Model", "the contact model")
+        .required_double("Contact Radius", "m", "distance below which two points repel", 0.0, true)
+        .required_double("Spring Constant", "Pa", "stiffness k; the pair constant is 18 k / (pi horizon^4), as Peridigm's",
+                         0.0, true)
+        .optional_double("Friction Coefficient", 0.0, "", "Coulomb friction coefficient", 0.0)
+        .optional_bool("Verbose", false, "accepted for Peridigm decks");
+  }
+  ShortRangeForce(const Teuchos::ParameterList& p, const std::string& path)
+      : radius_(get_double(p, "Contact Radius", path)),
+        spring_(get_double(p, "Spring Constant", path)),
+        friction_(get_double(p, "Friction Coefficient", path)) {}
+
+  double contact_radius() const override { return radius_; }
+  void add_force(const ContactPoints& pts, const int* offsets, const int* partners, const double* reach,
+                 double* f) const override {
+    short_range_force::add_force(pts.num_owned, offsets, partners, reach, pts.y, pts.v, pts.volume, pts.horizon,
+                                 radius_, spring_, friction_, f);
+  }
+
+ private:
+  double radius_, spring_, friction_;
+};
+
+}  // namespace
+
+KERF_REGISTER(ContactModel, "Short Range Force", ShortRangeForce)
+
+}  // namespace kerf

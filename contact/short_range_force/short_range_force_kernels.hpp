@@ -1,0 +1,63 @@
+#pragma once
+// Peridigm's short-range force contact (Peridigm_ShortRangeForceContactModel): two points closer
+// than the contact radius R repel along the line between them like a bond of the PMB micromodulus
+// under compression, c = 18 k / (pi delta^4) (Silling & Askari 2005), with Coulomb friction against
+// their relative tangential velocity. Peridigm evaluates each pair from both points with half
+// the constant (9 k / (pi delta^4)) and that point's horizon; the sum, applied here from the side
+// of each point, is
+//   f_i = -(c_i + c_j) (R - d) V_j n  -  mu (c_i + c_j) (R - d) V_j w_i / |w_i|,
+//   c_p = 9 k / (pi delta_p^5),  n = (y_j - y_i) / d,  d = |y_j - y_i|,
+//   w_i = (v_i - (v_i.n) n - v_j + (v_j.n) n) / 2   (tangential velocity relative to the pair's mean).
+// A pair whose bond broke touches only once closer than its reference distance |xi| (the radius
+// is min(R, |xi|)): at the break the points are farther apart than that, so breaking a bond never
+// kicks its points apart (Peridigm keeps such pairs out of contact altogether).
+// (Current Peridigm sources write 3.1415 for pi; its gold files were made with pi itself: the
+// bounce in Contact_2x1x1 matches pi and is off by the 3e-5 of 3.1415.)
+#include <cmath>
+
+namespace kerf::short_range_force {
+
+inline void add_force(int num_owned, const int* offsets, const int* partners, const double* reach, const double* y,
+                      const double* v,
+                      const double* volume, const double* horizon, double contact_radius, double spring_constant,
+                      double friction, double* f) {
+  const double half_c = 9.0 * spring_constant / M_PI;
+  for (int i = 0; i < num_owned; ++i) {
+    const double yi0 = y[3 * i], yi1 = y[3 * i + 1], yi2 = y[3 * i + 2];
+    const double hi = horizon[i];
+    const double ci = half_c / (hi * hi * hi * hi * hi);
+    double f0 = 0, f1 = 0, f2 = 0;
+    for (int k = offsets[i]; k < offsets[i + 1]; ++k) {
+      const int j = partners[k];
+      const double e0 = y[3 * j] - yi0, e1 = y[3 * j + 1] - yi1, e2 = y[3 * j + 2] - yi2;
+      const double d = std::sqrt(e0 * e0 + e1 * e1 + e2 * e2);
+      const double radius = reach[k] < contact_radius ? reach[k] : contact_radius;
+      if (!(d < radius)) continue;
+      const double hj = horizon[j];
+      const double cj = half_c / (hj * hj * hj * hj * hj);
+      const double normal = (ci + cj) * (radius - d) * volume[j];  // force density magnitude
+      const double n0 = e0 / d, n1 = e1 / d, n2 = e2 / d;
+      f0 -= normal * n0;
+      f1 -= normal * n1;
+      f2 -= normal * n2;
+      if (friction == 0.0) continue;
+      const double* vi = v + 3 * i;
+      const double* vj = v + 3 * j;
+      const double vin = vi[0] * n0 + vi[1] * n1 + vi[2] * n2, vjn = vj[0] * n0 + vj[1] * n1 + vj[2] * n2;
+      const double w0 = 0.5 * ((vi[0] - vin * n0) - (vj[0] - vjn * n0));
+      const double w1 = 0.5 * ((vi[1] - vin * n1) - (vj[1] - vjn * n1));
+      const double w2 = 0.5 * ((vi[2] - vin * n2) - (vj[2] - vjn * n2));
+      const double w = std::sqrt(w0 * w0 + w1 * w1 + w2 * w2);
+      if (w == 0.0) continue;
+      const double s = friction * normal / w;
+      f0 -= s * w0;
+      f1 -= s * w1;
+      f2 -= s * w2;
+    }
+    f[3 * i] += f0;
+    f[3 * i + 1] += f1;
+    f[3 * i + 2] += f2;
+  }
+}
+
+}  // namespace kerf::short_range_force
