@@ -160,7 +160,7 @@ set_tests_properties(regression.interrupt PROPERTIES LABELS "regression" TIMEOUT
 
 # Checkpoint/restart: runs stopped (shortened deck, SIGINT, kill -9, corrupted checkpoints) and
 # resumed equal uninterrupted runs, bit for bit on the same rank count (restart/run_restart.sh).
-foreach(scenario split interrupt kill_loop ranks corrupt refuse minutes rerun)
+foreach(scenario split interrupt kill_loop ranks corrupt refuse minutes contact rerun)
   set(test regression.restart.${scenario})
   add_test(NAME ${test}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart/run_restart.sh ${scenario} $<TARGET_FILE:kerf>
@@ -168,3 +168,10 @@ foreach(scenario split interrupt kill_loop ranks corrupt refuse minutes rerun)
   set_tests_properties(${test} PROPERTIES LABELS "regression;restart" TIMEOUT 600)
 endforeach()
 set_tests_properties(regression.restart.ranks PROPERTIES PROCESSORS 3)
+
+# Contact holds: two cubes closing at up to 250 m/s never pass through each other (faster speeds
+# are reported, not asserted).
+add_test(NAME regression.contact.no_pass_through
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/contact/run_impact.sh $<TARGET_FILE:kerf> $<TARGET_FILE:kerf-check>
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/contact/no_pass_through)
+set_tests_properties(regression.contact.no_pass_through PROPERTIES LABELS "regression;contact" TIMEOUT 600)

@@ -11,6 +11,7 @@
 #   corrupt      the newest checkpoint truncated / damaged: the previous one is used
 #   refuse       checkpoints of another deck, mesh or format version are refused, naming which
 #   minutes      a wall-clock interval writes checkpoints
+#   contact      Peridigm's Contact_Perforation (contact + damage) split in two halves
 #   rerun        rerunning a finished deck does nothing; --fresh starts over
 set -u
 scenario=$1 kerf=$2 kerf_diff=$3 mpiexec=$4 work=$5
@@ -171,6 +172,22 @@ EOF
     run 1 ring.yaml --restart 2> none.log
     rc=$?
     [ $rc -eq 2 ] && grep -q "no checkpoint in 'checkpoints' to resume from" none.log || { cat none.log; fail "--restart without a checkpoint (exit $rc)"; }
+    ;;
+  contact)
+    # Peridigm's Contact_Perforation_With_Restart pattern on the Contact_Perforation deck.
+    src="$here/../peridigm/Contact_Perforation"
+    for d in ref run; do
+      mkdir -p $d && cp "$src/Contact_Perforation.g" $d/
+      sed 's#<ParameterList>#<ParameterList>\n  <Parameter name="Restart" type="bool" value="true"/>#' "$src/Contact_Perforation.xml" > $d/perforation.xml
+    done
+    (cd ref && run 1 perforation.xml) || fail "reference run"
+    cd run
+    sed -i 's#name="Final Time" type="double" value="7.0e-2"#name="Final Time" type="double" value="3.5e-2"#' perforation.xml
+    run 1 perforation.xml || fail "first half"
+    sed -i 's#name="Final Time" type="double" value="3.5e-2"#name="Final Time" type="double" value="7.0e-2"#' perforation.xml
+    run 1 perforation.xml 2> second.log || { cat second.log; fail "second half"; }
+    grep -q "resuming from perforation.restart/checkpoint-" second.log || { cat second.log; fail "did not resume"; }
+    same ../ref/Contact_Perforation.e Contact_Perforation.e
     ;;
   minutes)
     # A wall-clock interval of 12 ms on a run of about a second: many checkpoints, none missed.

@@ -16,6 +16,9 @@
 //   kerf-check nodal-max FILE VARIABLE XMIN XMAX BOUND
 //       |VARIABLE| (a nodal variable, e.g. DisplacementX) stays at or below BOUND at every record
 //       for every node with XMIN <= x <= XMAX.
+//   kerf-check separated FILE BLOCK_A BLOCK_B GAP
+//       contact held: at every record no point of Exodus block A comes closer than GAP to a point
+//       of block B (current positions x + u), and A's centroid stays on the -x side of B's.
 // Exit 0 when the expectation holds, 1 when it does not, 2 on bad input.
 #include "exodus_reader.hpp"
 
@@ -133,11 +136,50 @@ int nodal_max(const ExodusData& d, const std::string& name, double xmin, double 
   return nodes > 0 && worst <= bound ? 0 : 1;
 }
 
+int separated(const ExodusData& d, int64_t block_a, int64_t block_b, double gap) {
+  const Variable* u[3] = {find(d.nodal, "DisplacementX"), find(d.nodal, "DisplacementY"), find(d.nodal, "DisplacementZ")};
+  if (!u[0] || !u[1] || !u[2]) {
+    std::fprintf(stderr, "kerf-check: need Displacement\n");
+    return 2;
+  }
+  std::vector<size_t> a, b;  // node index = element index (one SPHERE element per node)
+  size_t first = 0;
+  for (const auto& blk : d.blocks) {
+    for (int64_t e = 0; e < blk.num_elements; ++e) {
+      if (blk.id == block_a) a.push_back(first + e);
+      if (blk.id == block_b) b.push_back(first + e);
+    }
+    first += blk.num_elements;
+  }
+  if (a.empty() || b.empty()) {
+    std::fprintf(stderr, "kerf-check: blocks %lld and %lld need points\n", (long long)block_a, (long long)block_b);
+    return 2;
+  }
+  double closest = INFINITY;
+  bool order_kept = true;
+  for (size_t s = 0; s < d.times.size(); ++s) {
+    auto y = [&](size_t n, int k) { return d.coordinates[k][n] + u[k]->values[s][n]; };
+    double ca = 0, cb = 0;
+    for (size_t i : a) ca += y(i, 0) / a.size();
+    for (size_t j : b) cb += y(j, 0) / b.size();
+    order_kept = order_kept && ca < cb;
+    for (size_t i : a)
+      for (size_t j : b) {
+        const double e0 = y(j, 0) - y(i, 0), e1 = y(j, 1) - y(i, 1), e2 = y(j, 2) - y(i, 2);
+        closest = std::min(closest, std::sqrt(e0 * e0 + e1 * e1 + e2 * e2));
+      }
+  }
+  std::printf("separated: closest approach of blocks %lld and %lld %.4e over %zu records (must stay >= %.4e); "
+              "centroids %s\n",
+              (long long)block_a, (long long)block_b, closest, d.times.size(), gap, order_kept ? "in order" : "passed each other");
+  return closest >= gap && order_kept ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: kerf-check oscillator|energy|field|global|nodal-max FILE ...\n");
+    std::fprintf(stderr, "usage: kerf-check oscillator|energy|field|global|nodal-max|separated FILE ...\n");
     return 2;
   }
   const std::string what = argv[1];
@@ -180,6 +222,8 @@ int main(int argc, char** argv) {
   }
   if (what == "global" && argc == 7)
     return global(d, argv[3], std::atol(argv[4]), std::atof(argv[5]), std::atof(argv[6]));
+  if (what == "separated" && argc == 6)
+    return separated(d, std::atoll(argv[3]), std::atoll(argv[4]), std::atof(argv[5]));
   if (what == "nodal-max" && argc == 7) return nodal_max(d, argv[3], std::atof(argv[4]), std::atof(argv[5]), std::atof(argv[6]));
   std::fprintf(stderr, "kerf-check: bad arguments for '%s'\n", what.c_str());
   return 2;
