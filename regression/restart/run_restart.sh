@@ -58,7 +58,12 @@ case "$scenario" in
     make_deck run "$long" && cd run
     "$kerf" ring.yaml --quiet 2> first.log &
     pid=$!
-    sleep 1
+    # Once the run is stepping (its first checkpoint is written), interrupt it.
+    for wait in $(seq 400); do
+      [ -n "$(ls checkpoints 2> /dev/null)" ] && break
+      sleep 0.05
+    done
+    sleep 0.3
     kill -INT $pid
     wait $pid
     rc=$?
@@ -75,9 +80,17 @@ case "$scenario" in
     sed -i 's/Interval Steps: 40/Interval Steps: 15/' ring.yaml
     kills=0
     for attempt in 1 2 3 4 5; do
+      before=$(ls checkpoints 2> /dev/null | tail -1)
       "$kerf" ring.yaml --quiet 2>> runs.log &
       pid=$!
-      sleep "0.$((RANDOM % 7 + 2))"
+      # Kill at a random moment after this run has written a checkpoint of its own (a loaded
+      # machine may take longer to start than any fixed sleep).
+      for wait in $(seq 400); do
+        [ "$(ls checkpoints 2> /dev/null | tail -1)" != "$before" ] && break
+        kill -0 $pid 2> /dev/null || break
+        sleep 0.05
+      done
+      sleep "0.$((RANDOM % 3))$((RANDOM % 10))"
       if kill -KILL $pid 2> /dev/null; then kills=$((kills + 1)); fi
       wait $pid 2> /dev/null
     done
