@@ -175,3 +175,9 @@ add_test(NAME regression.contact.no_pass_through
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/contact/run_impact.sh $<TARGET_FILE:kerf> $<TARGET_FILE:kerf-check>
                  ${CMAKE_CURRENT_BINARY_DIR}/runs/contact/no_pass_through)
 set_tests_properties(regression.contact.no_pass_through PROPERTIES LABELS "regression;contact" TIMEOUT 600)
+
+# Rigid tools: reactions against mechanics (weight on a floor, rolling vs sliding friction).
+add_test(NAME regression.tools.mechanics
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/run_tools.sh $<TARGET_FILE:kerf> ${KERF_MPIEXEC}
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/tools/mechanics)
+set_tests_properties(regression.tools.mechanics PROPERTIES LABELS "regression;tools" PROCESSORS 2 TIMEOUT 600)

@@ -88,6 +88,7 @@ ComponentSpec top_level_spec() {
       .sublist("Boundary Conditions", "initial and boundary conditions, node set definitions")
       .sublist("Contact", "contact between points no intact bond joins: search radius, models, interactions")
       .sublist("Compute Class Parameters", "deck-defined global output variables (Block_Data)")
+      .sublist("Rigid Bodies", "rigid tools of analytic shape on prescribed paths (Kerf)")
       .allow_pattern([](const std::string& n) { return starts_with(n, "Solver"); }, "Solver...: solver lists, run in order")
       .allow_pattern([](const std::string& n) { return starts_with(n, "Output"); }, "Output...: output lists")
       .allow_pattern([](const std::string& n) { return n == "Restart"; },
@@ -371,6 +372,27 @@ void Simulation::build_scene() {
   }
 
   if (p.isSublist("Contact")) s.contact = std::make_unique<Contact>(p.sublist("Contact"), "Contact", cloud);
+  if (p.isSublist("Rigid Bodies")) {
+    // CSV files beside the first output file (or named after the deck).
+    std::string stem = output_lists_.empty() ? std::filesystem::path(deck_.file).stem().string()
+                                             : output_lists_.front().file.substr(0, output_lists_.front().file.size() - 2);
+    if (output_lists_.empty() && !options_.output_dir.empty()) stem = options_.output_dir + "/" + stem;
+    s.tools = std::make_unique<RigidBodies>(p.sublist("Rigid Bodies"), "Rigid Bodies", cloud, stem);
+    // Every output file gets each tool's reaction as global variables.
+    for (size_t k = 0; k < s.tools->size(); ++k) {
+      const auto names = RigidBodies::reaction_names(s.tools->name(k));
+      for (size_t c = 0; c < names.size(); ++c) {
+        auto v = std::make_unique<OutputVariable>();
+        v->name = names[c];
+        v->kind = OutputVariable::Kind::Global;
+        v->doc = "reaction of rigid body " + s.tools->name(k);
+        RigidBodies* tools = s.tools.get();
+        v->compute = [tools, k, c](const OutputContext&, double* out) { *out = tools->share(k, c); };
+        for (auto& ol : output_lists_) ol.variables.push_back(v.get());
+        tool_variables_.push_back(std::move(v));
+      }
+    }
+  }
   for (auto& d : deck_variables_) {
     *d.block = cloud.block_index(d.block_name);
     if (*d.block < 0)
@@ -483,7 +505,7 @@ void Simulation::build_scene() {
   }
   for (auto& c : s.conditions) s.has_body_force = s.has_body_force || c->needs_body_force();
   if (s.has_body_force) f.declare({field::body_force, 3});
-  if (s.contact) f.declare({"Contact_Force_Density", 3});
+  if (s.contact || s.tools) f.declare({"Contact_Force_Density", 3});
   for (const auto& ol : output_lists_)
     for (const auto* v : ol.variables) {
       for (const auto& d : v->declares) {
@@ -606,6 +628,9 @@ void Simulation::run() {
   rc.output_context.rank = scene_->rank;
   rc.quiet = options_.quiet;
   rc.checkpoints = checkpointer_.get();
+  rc.tools = scene_->tools.get();
+  rc.comm = comm_;
+  if (resume_ && scene_->tools) scene_->tools->resume_at(resume_->header.position.time);
   const int first_list = resume_ ? resume_->header.position.solver_index : 0;
   if (resume_) rc.first_step = resume_->header.position.global_step - static_cast<int>(resume_->header.position.solver_step);
   for (size_t k = first_list; k < solvers_.size(); ++k) {
@@ -683,7 +708,7 @@ std::string parameter_reference_markdown() {
   os << "## Deck structure\n\n" << top_level_spec().reference_markdown() << block_spec().reference_markdown()
      << solver_list_spec().reference_markdown() << output_list_spec().reference_markdown()
      << restart_spec().reference_markdown() << Contact::spec().reference_markdown()
-     << block_data_spec().reference_markdown();
+     << block_data_spec().reference_markdown() << RigidBodies::tool_spec().reference_markdown();
   section("Discretizations", Registry<Discretization>::instance());
   section("Materials", Registry<Material>::instance());
   section("Damage models", Registry<DamageModel>::instance());
@@ -714,6 +739,7 @@ std::string component_reference(const std::string& name) {
   if (name == "Restart") return restart_spec().reference();
   if (name == "Contact") return Contact::spec().reference();
   if (name == "Block_Data" || name == "Compute Class Parameters") return block_data_spec().reference();
+  if (name == "Rigid Body" || name == "Rigid Bodies") return RigidBodies::tool_spec().reference();
   if (auto* v = OutputCatalogue::instance().find(name)) return v->name + "\n  " + v->doc + "\n";
   return "";
 }

@@ -68,6 +68,7 @@ class Simulation {
   std::vector<OutputList> output_lists_;
   std::vector<std::unique_ptr<ExodusOutput>> outputs_;
   std::vector<DeckOutputVariable> deck_variables_;  // Compute Class Parameters
+  std::vector<std::unique_ptr<OutputVariable>> tool_variables_;  // rigid-body reactions
   CheckpointSettings checkpoint_settings_;
   std::unique_ptr<Checkpointer> checkpointer_;
   std::optional<ResumePoint> resume_;

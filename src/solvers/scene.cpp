@@ -54,7 +54,12 @@ void Scene::evaluate_internal_force(double dt) {
   for (auto& b : blocks) b.material->compute_force(context(b, dt));
   if (halo)
     for (const auto& name : summed_fields) halo->sum_into_owners(fields.get(name), fields.spec(name).components);
-  if (contact) contact->compute(*this, broken > 0);
+  if (contact || tools) {
+    double* fc = fields.get("Contact_Force_Density");
+    if (contact) contact->compute(*this, broken > 0);  // sets Contact_Force_Density
+    else std::fill(fc, fc + 3 * static_cast<size_t>(dec.num_owned), 0.0);
+    if (tools) tools->add_force(*this, time, dt, fc);
+  }
 }
 
 void Scene::compute_acceleration(double t) {
@@ -66,7 +71,7 @@ void Scene::compute_acceleration(double t) {
     std::fill(s.body_force, s.body_force + 3 * static_cast<size_t>(dec.num_owned), 0.0);
     for (auto& c : conditions) c->apply_body_force(s, t);
   }
-  const double* fc = contact ? fields.get("Contact_Force_Density") : nullptr;
+  const double* fc = contact || tools ? fields.get("Contact_Force_Density") : nullptr;
   for (int i = 0; i < dec.num_owned; ++i)
     for (int d = 0; d < 3; ++d)
       a[3 * i + d] = (f[3 * i + d] + (fc ? fc[3 * i + d] : 0.0) + (has_body_force ? s.body_force[3 * i + d] : 0.0)) / rho[i];

@@ -4,6 +4,7 @@
 // Built by the app (src/app/simulation.cpp); solvers see models only through their interfaces.
 #include "bc/boundary_condition.hpp"
 #include "contact/contact.hpp"
+#include "contact/rigid_bodies.hpp"
 #include "core/field_store.hpp"
 #include "core/halo.hpp"
 #include "core/influence_function.hpp"
@@ -45,6 +46,8 @@ class Scene {
   std::vector<std::unique_ptr<DamageModel>> damage_models;
   std::vector<std::unique_ptr<BoundaryCondition>> conditions;
   std::unique_ptr<Contact> contact;  // null when the deck has no Contact list
+  std::unique_ptr<RigidBodies> tools;  // null when the deck has no Rigid Bodies list
+  double time = 0;  // time of the current positions (solvers set it before evaluating forces)
   std::vector<double> horizon_of_cloud;  // every cloud point's horizon (contact needs ghosts')
   bool has_damage = false;
   bool has_body_force = false;

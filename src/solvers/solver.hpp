@@ -28,7 +28,11 @@ struct RunControl {
   long long steps_taken = 0;
   double force_seconds = 0;    // wall time in internal-force evaluation
 
+  RigidBodies* tools = nullptr;  // their reactions go to CSV files at every output record
+  MPI_Comm comm = MPI_COMM_WORLD;
+
   void write_outputs(int step, double time, bool force = false) {
+    if (tools && (force || output_due(step))) tools->write_csv(time, tools->reactions(comm), output_context.rank);
     for (auto& o : *outputs) o->write(step, time, output_context, force);
   }
   bool output_due(int step) const {

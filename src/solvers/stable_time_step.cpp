@@ -29,6 +29,13 @@ double stable_time_step(Scene& scene) {
   }
   double global = dt;
   MPI_Allreduce(&dt, &global, 1, MPI_DOUBLE, MPI_MIN, scene.comm);
+  // A tool's penalty is one more spring on the points it touches: the critical steps combine as
+  // 1/dt^2 = 1/dt_bonds^2 + 1/dt_penalty^2 (stiffnesses add; dt_penalty = 2 sqrt(rho / k)).
+  if (scene.tools) {
+    const double pen = scene.tools->penalty_time_step(scene);
+    if (std::isfinite(pen))
+      global = global == std::numeric_limits<double>::max() ? pen : 1.0 / std::sqrt(1.0 / (global * global) + 1.0 / (pen * pen));
+  }
   return global;
 }
 

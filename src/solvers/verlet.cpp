@@ -55,6 +55,7 @@ class Verlet : public Solver {
 
     auto force_timed = [&](double t) {
       auto start = std::chrono::steady_clock::now();
+      s.time = t;
       s.evaluate_internal_force(dt);
       rc.force_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       s.compute_acceleration(t);

@@ -1,0 +1,81 @@
+#pragma once
+// Rigid tools (the deck's `Rigid Bodies` list, a Kerf extension): analytic shapes (disc cutter,
+// cylinder, sphere, half space, wedge) moving on prescribed paths, pressing on the points of the
+// blocks they touch with a penalty on penetration and Coulomb friction.
+//
+// For a point i inside a tool (signed distance phi < 0, outward normal n at the nearest surface
+// point) the force density is  f = k (-phi) n  +  friction, the friction opposing the tangential
+// velocity w of the point relative to the tool surface there, of magnitude mu |k phi|, capped at
+// rho |w| / dt (the force that makes the point stick within one step: without the cap an explicit
+// step overshoots and the sliding direction flips every step). The tool's reaction is  F = -sum_i f_i V_i,  M = -sum_i (y_i - c) x f_i V_i.
+// Motion: the reference point c(t) follows expressions of t; axisymmetric tools may spin about
+// their axis (Angular Velocity, or Rolling: no slip on a surface with the given normal).
+#include "contact/tool_shapes.hpp"
+#include "core/expression.hpp"
+#include "core/param_spec.hpp"
+#include "discretization/point_cloud.hpp"
+
+#include <Teuchos_ParameterList.hpp>
+#include <mpi.h>
+
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace kerf {
+
+class Scene;
+
+class RigidBodies {
+ public:
+  static ComponentSpec tool_spec();
+  // Checks the list and builds the tools; `output_stem` names the CSV files (STEM_TOOL.csv).
+  RigidBodies(Teuchos::ParameterList& list, const std::string& path, const PointCloud& cloud,
+              const std::string& output_stem);
+  ~RigidBodies();
+
+  size_t size() const { return tools_.size(); }
+  const std::string& name(size_t k) const { return tools_[k].name; }
+  // Adds the tools' force densities on owned points to `f` (3 per owned point) at time t; keeps
+  // this rank's share of each reaction.
+  void add_force(Scene& scene, double t, double dt, double* f);
+  // The smallest stable step the penalties allow: 2 sqrt(rho / k) over the points a tool touches.
+  double penalty_time_step(const Scene& scene) const;
+  // This rank's share of component c (0..8, as reaction_names) of tool k's reaction.
+  double share(size_t k, int c) const { return tools_[k].reaction[c]; }
+  // Collective: the reactions summed over ranks (9 per tool: F, M, then normal, rolling, side).
+  std::vector<double> reactions(MPI_Comm comm) const;
+  // Rank 0: one CSV row per tool (time, Fx, Fy, Fz, Mx, My, Mz, normal, rolling, side).
+  void write_csv(double time, const std::vector<double>& reactions, int rank);
+  // After a restart at `time`: each CSV keeps its rows up to that time and continues.
+  void resume_at(double time) { resume_time_ = time; }
+  // The reaction's components by name: "<Tool>_Force_X" ... "<Tool>_Side_Force".
+  static std::vector<std::string> reaction_names(const std::string& tool);
+
+ private:
+  enum class Shape { Disc, Cylinder, Sphere, HalfSpace, Wedge };
+  struct Tool {
+    std::string name, path;
+    Shape shape = Shape::Sphere;
+    tool::Profile profile;
+    double radius = 0;                 // disc, cylinder, sphere: for rolling and the bounding ball
+    double bound = INFINITY;           // points farther than this from c are not touched
+    tool::Vec3 axis{0, 0, 1}, e1{1, 0, 0}, e2{0, 1, 0}, normal{0, 0, 1};
+    std::vector<Expression> position;  // c(t), 3 expressions of t
+    std::unique_ptr<Expression> spin;  // angular velocity about the axis (rad/s), or null
+    bool rolling = false;
+    tool::Vec3 rolling_normal{0, 0, 1};
+    double stiffness = 0, friction = 0;
+    std::vector<char> touches;         // per mesh block
+    double reaction[9] = {0};          // this rank's share at the last evaluation
+    std::FILE* csv = nullptr;
+    std::string csv_file;
+  };
+  tool::Vec3 centre(const Tool& t, double time) const;
+  double distance(const Tool& t, const tool::Vec3& p, tool::Vec3& n) const;  // p relative to c
+  std::vector<Tool> tools_;
+  double resume_time_ = -INFINITY;
+};
+
+}  // namespace kerf

@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# Rigid tools (contact/rigid_bodies.hpp), checked against mechanics:
+#  1. resting.yaml: two points under a body force on a rigid half space; the floor's mean normal
+#     reaction over the run equals their weight rho g V (1%).
+#  2. rolling.yaml: a disc cutter crossing an elastic block at a fixed penetration with friction
+#     0.3. Rolling without slip the drag is small (|rolling force| < 5% of mu N); sliding
+#     (no spin) the drag is mu N (within 10%); the side force vanishes by symmetry. The sliding run
+#     on 2 ranks gives the same reactions (1e-6).
+#  3. the reactions are also Exodus global variables (Disc_Normal_Force, ...).
+# usage: run_tools.sh KERF MPIEXEC WORKDIR
+set -u
+kerf=$1 mpiexec=$2 work=$3
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 2
+cp "$here"/two_points.txt "$here"/resting.yaml .
+fail() { echo "FAIL: $*"; exit 1; }
+mean() {  # mean CSV COLUMN [TMIN TMAX]
+  python3 -c "
+import csv, sys
+rows = [r for r in csv.DictReader(open('$1')) if ${3:-0} <= float(r['time']) <= ${4:-1e300}]
+print(sum(float(r['$2']) for r in rows) / len(rows))"
+}
+"$kerf" resting.yaml --quiet || fail "resting run"
+weight=$(python3 -c "print(7800.0 * 9810.0 * 2e-9)")
+normal=$(mean resting_Floor.csv normal)
+echo "resting: mean normal reaction $normal N, weight $weight N"
+python3 -c "import sys; sys.exit(abs($normal / $weight - 1) > 0.01)" || fail "mean reaction is not the weight"
+
+for mode in roll slide slide_np2; do
+  mkdir -p $mode
+  rolling=true; [ "$mode" = roll ] || rolling=false
+  sed "s/ROLLING/$rolling/" "$here/rolling.yaml" > $mode/rolling.yaml
+  if [ "$mode" = slide_np2 ]; then
+    (cd $mode && "$mpiexec" -n 2 "$kerf" rolling.yaml --quiet) || fail "$mode run"
+  else
+    (cd $mode && "$kerf" rolling.yaml --quiet) || fail "$mode run"
+  fi
+done
+# Averages over the steady part of the crossing (the disc is wholly on the block).
+for mode in roll slide slide_np2; do
+  for c in normal rolling side; do eval "${mode}_$c=$(mean $mode/rolling_Disc.csv $c 0.0008 0.0014)"; done
+done
+echo "rolling: normal $roll_normal N, rolling $roll_rolling N, side $roll_side N"
+echo "sliding: normal $slide_normal N, rolling $slide_rolling N, side $slide_side N (mu N = $(python3 -c "print(0.3*$slide_normal)") N)"
+python3 -c "import sys; sys.exit(abs($roll_rolling) > 0.05 * 0.3 * $roll_normal)" || fail "rolling without slip drags"
+python3 -c "import sys; r = $slide_rolling / (0.3 * $slide_normal); sys.exit(not 0.9 < r < 1.1)" || fail "sliding drag is not mu N"
+python3 -c "import sys; sys.exit(abs($roll_side) > 1e-3 * $roll_normal or abs($slide_side) > 1e-3 * $slide_normal)" || fail "side force"
+python3 -c "import sys; sys.exit(abs($slide_np2_normal / $slide_normal - 1) > 1e-6 or abs($slide_np2_rolling / $slide_rolling - 1) > 1e-6)" ||
+  fail "2 ranks give other reactions ($slide_np2_normal, $slide_np2_rolling)"
+if command -v ncdump > /dev/null; then
+  ncdump -v name_glo_var slide/rolling.e | grep -q '"Disc_Normal_Force"' || fail "no Disc_Normal_Force global variable"
+fi
+echo "rigid tools: ok"
