@@ -206,7 +206,9 @@ void RigidBodies::add_force(Scene& s, double time, double dt, double* f) {
         const tool::Vec3 p{y[3 * i] - c[0], y[3 * i + 1] - c[1], y[3 * i + 2] - c[2]};
         if (tool::dot(p, p) > t.bound * t.bound) continue;
         tool::Vec3 n;
-        const double phi = distance(t, p, n);
+        // A point stands for its cell: the tool touches a ball of half the cell's width around
+        // it, so the body's surface (not the outermost points) meets the tool.
+        const double phi = distance(t, p, n) - 0.5 * std::cbrt(vol[i]);
         if (!(phi < 0)) continue;
         const double fn = t.stiffness * -phi;
         tool::Vec3 fi = tool::scale(n, fn);

@@ -3,8 +3,9 @@
 // cylinder, sphere, half space, wedge) moving on prescribed paths, pressing on the points of the
 // blocks they touch with a penalty on penetration and Coulomb friction.
 //
-// For a point i inside a tool (signed distance phi < 0, outward normal n at the nearest surface
-// point) the force density is  f = k (-phi) n  +  friction, the friction opposing the tangential
+// A point stands for its cell, a ball of radius r_i = cbrt(V_i) / 2 here, so the body's surface
+// meets the tool. For a point whose ball is inside a tool (phi = signed distance - r_i < 0,
+// outward normal n at the nearest surface point) the force density is  f = k (-phi) n  +  friction, the friction opposing the tangential
 // velocity w of the point relative to the tool surface there, of magnitude mu |k phi|, capped at
 // rho |w| / dt (the force that makes the point stick within one step: without the cap an explicit
 // step overshoots and the sliding direction flips every step). The tool's reaction is  F = -sum_i f_i V_i,  M = -sum_i (y_i - c) x f_i V_i.

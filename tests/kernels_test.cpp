@@ -457,3 +457,22 @@ TEST(CriticalStretch, BreaksJustAboveAndNotJustBelow) {
   EXPECT_EQ(d3[c.bond_index(0, 2)], 0.0f);
   EXPECT_EQ(d3[c.bond_index(2, 0)], 0.0f);
 }
+
+#include "damage/tension_compression/tension_compression_kernels.hpp"
+
+// Two points: stretched 1% breaks at s_t = 0.005; shortened 1% breaks at s_c = 0.005, not at 0.02.
+TEST(TensionCompression, BreaksInTensionAndCompression) {
+  const int offsets[2] = {0, 1}, neighbors[1] = {1};
+  const double x[6] = {0, 0, 0, 1, 0, 0};
+  const double stretched[6] = {0, 0, 0, 1.01, 0, 0}, shortened[6] = {0, 0, 0, 0.99, 0, 0};
+  float d = 0;
+  EXPECT_EQ(kerf::tension_compression::break_bonds(0, 1, offsets, neighbors, x, stretched, 0.005, 0.02, &d), 1);
+  EXPECT_EQ(d, 1.0f);
+  d = 0;
+  EXPECT_EQ(kerf::tension_compression::break_bonds(0, 1, offsets, neighbors, x, shortened, 0.005, 0.02, &d), 0);
+  EXPECT_EQ(d, 0.0f);
+  EXPECT_EQ(kerf::tension_compression::break_bonds(0, 1, offsets, neighbors, x, shortened, 0.005, 0.005, &d), 1);
+  EXPECT_EQ(d, 1.0f);
+  // A broken bond is not counted again.
+  EXPECT_EQ(kerf::tension_compression::break_bonds(0, 1, offsets, neighbors, x, shortened, 0.005, 0.005, &d), 0);
+}

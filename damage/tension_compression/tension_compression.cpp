@@ -1,0 +1,47 @@
+// `Tension Compression Stretch`: a critical stretch in tension and another in compression
+// (tension_compression_kernels.hpp). Kerf's; Peridigm has tension only (`Critical Stretch`).
+#include "core/errors.hpp"
+#include "damage/damage_model.hpp"
+#include "damage/tension_compression/tension_compression_kernels.hpp"
+
+namespace kerf {
+
+namespace {
+
+class TensionCompressionStretch : public DamageModel {
+ public:
+  static ComponentSpec spec() {
+    return ComponentSpec("Tension Compression Stretch",
+                         "a bond breaks once stretched past the critical stretch or shortened past the critical "
+                         "compressive stretch (rock: crushing under a tool)")
+        .required_string("Damage Model", "the damage model")
+        .required_double("Critical Stretch", "", "tensile stretch at which a bond breaks", 0.0, true)
+        .required_double("Critical Compressive Stretch", "",
+                         "magnitude of the compressive stretch at which a bond breaks (below 1)", 0.0, true)
+        .optional_bool("Verbose", false, "accepted for Peridigm-style decks");
+  }
+  TensionCompressionStretch(const Teuchos::ParameterList& p, const std::string& path)
+      : tensile_(get_double(p, "Critical Stretch", path)), compressive_(get_double(p, "Critical Compressive Stretch", path)) {
+    if (!(compressive_ < 1.0))
+      throw DeckError(join_path(path, "Critical Compressive Stretch"),
+                      "value " + format_number(compressive_) + " must be below 1 (a bond cannot shorten past zero)");
+  }
+
+  void declare_fields(FieldStore& f) const override { f.declare_bond_field(field::bond_damage); }
+
+  long long update_bond_damage(const BlockContext& b) override {
+    FieldStore& f = *b.fields;
+    return tension_compression::break_bonds(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates),
+                                            f.get(field::current_position), tensile_, compressive_,
+                                            f.bond(field::bond_damage));
+  }
+
+ private:
+  double tensile_, compressive_;
+};
+
+}  // namespace
+
+KERF_REGISTER(DamageModel, "Tension Compression Stretch", TensionCompressionStretch)
+
+}  // namespace kerf

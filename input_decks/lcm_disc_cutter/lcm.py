@@ -1,0 +1,148 @@
+#!/usr/bin/env python3
+"""The LCM penetration sweep: writes decks from lcm_template.yaml, runs kerf, reduces the disc's
+force history (Kerf's lcm_Disc.csv) to mean normal and rolling forces over the steady part of the
+cut, and plots them against penetration beside the CSM-model band of ../../../shared/REFERENCE.md.
+
+  python3 lcm.py [--variant coarse|full] [--pen 3 4 6 7] [--speed 10] [--kerf build/kerf]
+                 [--np 1] [--out results/coarse] [--damage tension|tension-compression]
+
+Writes OUT/sweep.csv (penetration, mean normal, mean rolling, their standard deviations, run
+time), OUT/lcm_forces.png and OUT/lcm_force_time.png; each run's files stay in OUT/p<P>/.
+"""
+import argparse, csv, math, os, subprocess, sys, time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+R = 0.2159  # disc radius (m)
+
+VARIANTS = {
+    # dx, block (lx, ly, lz), output every
+    "coarse": dict(dx=0.010, lx=0.20, ly=0.20, lz=0.08, outfreq=200),
+    "medium": dict(dx=0.0075, lx=0.30, ly=0.24, lz=0.09, outfreq=300),
+    "full": dict(dx=0.005, lx=0.40, ly=0.40, lz=0.15, outfreq=500),
+}
+# CSM model (Rostami), REFERENCE.md: mean normal force (kN) for tip widths 12.7 and 19 mm.
+CSM = {3: (121, 170), 4: (133, 187), 6: (152, 213), 7: (160, 224)}
+
+DAMAGE = {
+    # The paper's model: one critical stretch (calibrated, about UCS/E).
+    "tension": '    Rock Failure:\n      Damage Model: "Critical Stretch"\n      Critical Stretch: 0.0022\n',
+    # Kerf's: crushing under the tip as well (not calibrated: 4.5 times the tensile value).
+    "tension-compression": '    Rock Failure:\n      Damage Model: "Tension Compression Stretch"\n'
+                           '      Critical Stretch: 0.0022\n      Critical Compressive Stretch: 0.01\n',
+}
+
+
+def deck(variant, pen_mm, speed, damage):
+    v = VARIANTS[variant]
+    dx = v["dx"]
+    p = pen_mm / 1000.0
+    chord = math.sqrt(2 * R * p)  # half length of the contact along the cut
+    x0 = -chord - dx              # the disc starts just clear of the block
+    travel = v["lx"] + 2 * chord + dx
+    text = open(os.path.join(HERE, "lcm_template.yaml")).read()
+    nx, ny, nz = (round(v[k] / dx) for k in ("lx", "ly", "lz"))
+    subs = {
+        "DAMAGE\n": DAMAGE[damage], "HALFLY": repr(v["ly"] / 2), "HALFDX": repr(dx / 2),
+        "LX": repr(v["lx"]), "LY": repr(v["ly"]), "LZ": repr(v["lz"]),
+        "NX": str(nx), "NY": str(ny), "NZ": str(nz), "HORIZON": repr(3.2 * dx),
+        "SEARCH": repr(0.9 * dx), "CONTACT": repr(0.6 * dx),
+        "PEN": repr(p), "SPEED": repr(speed), "X0": repr(x0), "FINAL": repr(travel / speed),
+        "KPEN": "%.3e" % (10 * 29.8e9 / dx ** 2), "OUTFREQ": str(v["outfreq"]),
+    }
+    for k in sorted(subs, key=len, reverse=True):  # longer names first (HALFLY before LY)
+        text = text.replace(k, subs[k])
+    return text, x0, travel
+
+
+def steady(rows, x0, travel, speed, lx):
+    """Rows while the whole contact is over the block: the disc centre in the middle half."""
+    out = []
+    for r in rows:
+        xc = x0 + speed * float(r["time"])
+        if 0.25 * lx <= xc <= 0.75 * lx:
+            out.append(r)
+    return out
+
+
+def stats(values):
+    m = sum(values) / len(values)
+    s = math.sqrt(sum((x - m) ** 2 for x in values) / max(1, len(values) - 1))
+    return m, s
+
+
+def main():
+    a = argparse.ArgumentParser()
+    a.add_argument("--variant", default="coarse", choices=sorted(VARIANTS))
+    a.add_argument("--pen", type=float, nargs="+", default=[3, 4, 6, 7])
+    a.add_argument("--speed", type=float, default=10.0)
+    a.add_argument("--kerf", default=os.path.join(HERE, "..", "..", "build", "kerf"))
+    a.add_argument("--np", type=int, default=1)
+    a.add_argument("--damage", default="tension", choices=sorted(DAMAGE))
+    a.add_argument("--out", default=None)
+    a.add_argument("--no-plot", action="store_true")
+    args = a.parse_args()
+    out = args.out or os.path.join(HERE, "results", args.variant)
+    os.makedirs(out, exist_ok=True)
+    v = VARIANTS[args.variant]
+    results, histories = [], {}
+    for pen in args.pen:
+        run = os.path.join(out, "p%g" % pen)
+        os.makedirs(run, exist_ok=True)
+        text, x0, travel = deck(args.variant, pen, args.speed, args.damage)
+        open(os.path.join(run, "lcm.yaml"), "w").write(text)
+        cmd = [os.path.abspath(args.kerf), "lcm.yaml", "--quiet"]
+        if args.np > 1:
+            cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-n", str(args.np)] + cmd
+        start = time.time()
+        r = subprocess.run(cmd, cwd=run, capture_output=True, text=True)
+        wall = time.time() - start
+        if r.returncode != 0:
+            sys.exit("kerf failed for p = %g mm:\n%s" % (pen, r.stderr))
+        rows = list(csv.DictReader(open(os.path.join(run, "lcm_Disc.csv"))))
+        histories[pen] = rows
+        s = steady(rows, x0, travel, args.speed, v["lx"])
+        n_mean, n_std = stats([float(x["normal"]) / 1000 for x in s])
+        r_mean, r_std = stats([float(x["rolling"]) / 1000 for x in s])
+        side, _ = stats([float(x["side"]) / 1000 for x in s])
+        results.append(dict(penetration_mm=pen, normal_kN=n_mean, normal_std_kN=n_std, rolling_kN=r_mean,
+                            rolling_std_kN=r_std, side_kN=side, samples=len(s), wall_s=round(wall, 1)))
+        print("p = %g mm: normal %.1f +- %.1f kN, rolling %.2f +- %.2f kN, side %.2f kN (%d samples, %.0f s)"
+              % (pen, n_mean, n_std, r_mean, r_std, side, len(s), wall), flush=True)
+    with open(os.path.join(out, "sweep.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(results[0]))
+        w.writeheader()
+        w.writerows(results)
+    if args.no_plot:
+        return
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    ps = sorted(CSM)
+    ax.fill_between(ps, [CSM[p][0] for p in ps], [CSM[p][1] for p in ps], color="0.85",
+                    label="CSM model, tip 12.7-19 mm (normal)")
+    ax.errorbar([r["penetration_mm"] for r in results], [r["normal_kN"] for r in results],
+                yerr=[r["normal_std_kN"] for r in results], fmt="o-", label="Kerf normal (mean, std)")
+    ax.errorbar([r["penetration_mm"] for r in results], [r["rolling_kN"] for r in results],
+                yerr=[r["rolling_std_kN"] for r in results], fmt="s-", label="Kerf rolling")
+    ax.plot(ps, [0.5 * sum(CSM[p]) * math.tan(0.5 * math.acos((R - p / 1000) / R)) for p in ps], "k--",
+            lw=0.8, label="CSM rolling (band middle)")
+    ax.set_xlabel("penetration (mm)")
+    ax.set_ylabel("mean force (kN)")
+    ax.set_title("LCM disc cutter, %s variant (dx = %g mm), %g m/s" % (args.variant, v["dx"] * 1000, args.speed))
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "lcm_forces.png"), dpi=110)
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    for pen, rows in histories.items():
+        ax.plot([float(x["time"]) * 1000 for x in rows], [float(x["normal"]) / 1000 for x in rows], lw=0.8,
+                label="normal, p = %g mm" % pen)
+    ax.set_xlabel("time (ms)")
+    ax.set_ylabel("force (kN)")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "lcm_force_time.png"), dpi=110)
+
+
+if __name__ == "__main__":
+    main()
