@@ -1,0 +1,279 @@
+#pragma once
+// Position-aware linear solid (PALS; Mitchell, Silling & Littlewood, "A position-aware linear
+// solid constitutive model for peridynamics", J. Mech. Mater. Struct. 10 (2015) 539; "MSL" below)
+// kernels on raw arrays. Bonds are CSR over owned points; positions and volumes span owned + ghost
+// points; `bond_damage` may be null (no damage model).
+//
+// PALS is the LPS energy with two influence functions per point instead of one: omega weights
+// the dilatation, sigma the deviatoric extension (MSL Sec. 3),
+//   theta_i = sum_j mu_b omega_b |xi| e V_j,                        e = |y_j - y_i| - |xi|
+//   W_i     = K theta_i^2 / 2 + G sum_j mu_b sigma_b eps^2 V_j,      eps = e - theta_i |xi| / 3
+// (mu_b = 1 - bond damage). Each is a trial function plus a quadratic form in the bond whose six
+// coefficients (the Lagrange multipliers) are fixed per point from its reference neighborhood so
+// that the point reproduces the local values for the six strain modes whatever its
+// neighborhood's shape (MSL Sec. 4, the "matching deformations"):
+//   omega(xi) = omega0(|xi|) + sum_k lambda_k q_k(xi),  q = (a^2, b^2, c^2, 2ab, 2ac, 2bc)
+//   sigma(xi) = sigma0(|xi|) + sum_k tau_k d_k(xi)^2,   d = (a^2/r - r/3, b^2/r - r/3, c^2/r - r/3,
+//                                                           2ab/r, 2ac/r, 2bc/r)
+// with xi = (a, b, c), r = |xi|, and the moment conditions
+//   sum_j mu omega q_k V_j = (1, 1, 1, 0, 0, 0)_k          (so sum omega xi (x) xi V = I)
+//   sum_j mu sigma d_k^2 V_j = (2/3, 2/3, 2/3, 2, 2, 2)_k
+// Under a uniform strain of one mode (u = eps x e_x, or a simple shear) they make theta and W
+// the local ones exactly (to first order in the strain); they are two 6x6 linear systems
+// A lambda = r_dil, B tau = r_dev per point:
+//   A_kl = sum mu q_k q_l V,   r_dil,k = target_k - sum mu omega0 q_k V
+//   B_kl = sum mu d_k^2 d_l^2 V, r_dev,k = target_k - sum mu sigma0 d_k^2 V.
+// The force state is dW/de (MSL Sec. 3, Peridigm's form with the "PALS pressure" p):
+//   m_i = sum_j mu sigma |xi|^2 V_j,  S_i = sum_j mu sigma |xi| e V_j,
+//   p_i = (K + 2G m_i / 9) theta_i - (2G/3) S_i,   t_b = mu_b (p_i omega_b |xi| + 2G sigma_b eps_b).
+// Arithmetic and order follow Peridigm's pals.cxx (its Lagrange multipliers, normalizations,
+// weighted volume and force), so intact neighborhoods give its values to round-off.
+#include <Eigen/Dense>
+
+#include <cmath>
+
+namespace kerf::pals {
+
+constexpr int kMultipliers = 6;
+
+// The dilatation influence function of a bond: omega0 + lambda . q (MSL Sec. 4).
+inline double dilatation_quadratic(const double* lambda, double a, double b, double c) {
+  return lambda[0] * a * a + lambda[1] * b * b + lambda[2] * c * c + 2.0 * (lambda[3] * a * b + lambda[4] * a * c + lambda[5] * b * c);
+}
+
+// The deviatoric part of sigma: sum_k tau_k d_k^2 (MSL Sec. 4), r = |xi|.
+inline double deviatoric_quadratic(const double* tau, double a, double b, double c, double r) {
+  const double avg = r / 3.0;
+  const double d0 = a * a / r - avg, d1 = b * b / r - avg, d2 = c * c / r - avg;
+  const double d3 = 2 * a * b / r, d4 = 2 * a * c / r, d5 = 2 * b * c / r;
+  return tau[0] * d0 * d0 + tau[1] * d1 * d1 + tau[2] * d2 * d2 + tau[3] * d3 * d3 + tau[4] * d4 * d4 + tau[5] * d5 * d5;
+}
+
+// How a point's systems were solved.
+enum class Solve { Exact, LeastSquares, NoBonds };
+
+// The Lagrange multipliers of point i from its surviving bonds (mu = 1 - damage): the two 6x6
+// moment systems above, formed in Peridigm's order; a direction missing from the neighborhood
+// (all bonds in a plane: A_kk / trace A < 1e-15) drops that mode from both systems, as Peridigm
+// does for 2D meshes. The systems are solved by LU with partial pivoting (Peridigm: LAPACK
+// dgetrf/dgetrs). Where damage leaves too few independent bonds for the conditions (reciprocal
+// condition number below 1e-12), the minimum-norm least-squares multipliers are used instead, so
+// a partly broken neighborhood keeps whatever moment conditions it can still satisfy; a point
+// with no surviving bond gets zero multipliers (it carries no force).
+template <class Omega0, class Sigma0>
+Solve point_multipliers(int i, const int* offsets, const int* neighbors, const double* x, const double* volume,
+                        const float* bond_damage, double horizon, const Omega0& omega0, const Sigma0& sigma0,
+                        double* lambda, double* tau) {
+  using Mat = Eigen::Matrix<double, kMultipliers, kMultipliers>;
+  using Vec = Eigen::Matrix<double, kMultipliers, 1>;
+  Mat A = Mat::Zero(), B = Mat::Zero();
+  Vec r_dil = Vec::Zero(), r_dev = Vec::Zero();
+  const double x0 = x[3 * i], y0 = x[3 * i + 1], z0 = x[3 * i + 2];
+  double surviving = 0.0;
+  for (int bnd = offsets[i]; bnd < offsets[i + 1]; ++bnd) {
+    const double mu = bond_damage ? 1.0 - bond_damage[bnd] : 1.0;
+    if (mu == 0.0) continue;
+    surviving += mu;
+    const int j = neighbors[bnd];
+    const double vol = mu * volume[j];
+    const double a = x[3 * j] - x0, b = x[3 * j + 1] - y0, c = x[3 * j + 2] - z0;
+    const double a2 = a * a, b2 = b * b, c2 = c * c, ab = a * b, ac = a * c, bc = b * c;
+    const double q[kMultipliers] = {a2, b2, c2, 2 * ab, 2 * ac, 2 * bc};
+    for (int k = 0; k < kMultipliers; ++k)
+      for (int l = 0; l < kMultipliers; ++l) A(k, l) += q[k] * q[l] * vol;
+    const double r = std::sqrt(a2 + b2 + c2), avg = r / 3.0;
+    const double d[kMultipliers] = {a2 / r - avg, b2 / r - avg, c2 / r - avg, 2 * ab / r, 2 * ac / r, 2 * bc / r};
+    double d2[kMultipliers];
+    for (int k = 0; k < kMultipliers; ++k) d2[k] = d[k] * d[k];
+    for (int k = 0; k < kMultipliers; ++k)
+      for (int l = 0; l < kMultipliers; ++l) B(k, l) += d2[k] * d2[l] * vol;
+    const double w0 = omega0(r, horizon), s0 = sigma0(r, horizon);
+    for (int k = 0; k < kMultipliers; ++k) {
+      r_dil[k] += w0 * q[k] * vol;
+      r_dev[k] += s0 * d[k] * d[k] * vol;
+    }
+  }
+  if (!(surviving > 0.0)) {
+    for (int k = 0; k < kMultipliers; ++k) lambda[k] = tau[k] = 0.0;
+    return Solve::NoBonds;
+  }
+  const double target_dil[kMultipliers] = {1, 1, 1, 0, 0, 0};
+  const double target_dev[kMultipliers] = {2.0 / 3.0, 2.0 / 3.0, 2.0 / 3.0, 2, 2, 2};
+  for (int k = 0; k < kMultipliers; ++k) {
+    r_dil[k] = target_dil[k] - r_dil[k];
+    r_dev[k] = target_dev[k] - r_dev[k];
+  }
+  const double trace = A.trace();
+  for (int k = 0; k < kMultipliers; ++k) {
+    if (trace == 0.0 || A(k, k) / trace < 1e-15) {
+      A.row(k).setZero(), A.col(k).setZero(), B.row(k).setZero(), B.col(k).setZero();
+      A(k, k) = B(k, k) = 1.0;
+      r_dil[k] = r_dev[k] = 0.0;
+    }
+  }
+  Solve how = Solve::Exact;
+  auto solve = [&how](const Mat& M, const Vec& rhs, double* out) {
+    Eigen::PartialPivLU<Mat> lu(M);
+    Vec s;
+    if (lu.rcond() > 1e-12) {
+      s = lu.solve(rhs);
+    } else {
+      s = Eigen::CompleteOrthogonalDecomposition<Mat>(M).solve(rhs);
+      how = Solve::LeastSquares;
+    }
+    for (int k = 0; k < kMultipliers; ++k) out[k] = std::isfinite(s[k]) ? s[k] : 0.0;
+  };
+  solve(A, r_dil, lambda);
+  solve(B, r_dev, tau);
+  return how;
+}
+
+// m_i = sum_j mu sigma |xi|^2 V_j: the weighted volume with the deviatoric influence function
+// (Peridigm's Weighted_Volume for Pals), surviving bonds only.
+template <class Sigma0>
+double point_weighted_volume(int i, const int* offsets, const int* neighbors, const double* x, const double* volume,
+                             const float* bond_damage, double horizon, const Sigma0& sigma0, const double* tau,
+                             double deviatoric_normalization) {
+  const double x0 = x[3 * i], y0 = x[3 * i + 1], z0 = x[3 * i + 2];
+  double m = 0.0;
+  for (int bnd = offsets[i]; bnd < offsets[i + 1]; ++bnd) {
+    const double mu = bond_damage ? 1.0 - bond_damage[bnd] : 1.0;
+    if (mu == 0.0) continue;
+    const int j = neighbors[bnd];
+    const double a = x[3 * j] - x0, b = x[3 * j + 1] - y0, c = x[3 * j + 2] - z0;
+    const double xi2 = a * a + b * b + c * c, r = std::sqrt(xi2);
+    const double sigma = deviatoric_normalization * (sigma0(r, horizon) + deviatoric_quadratic(tau, a, b, c, r));
+    m += mu * sigma * xi2 * volume[j];
+  }
+  return m;
+}
+
+// Per-point reference state of PALS: multipliers (6 + 6 interleaved per point), normalizations
+// and weighted volume. `damage_sum` (may be null) records the sum of the point's bond damage
+// these were computed with, so that a later change is detected (see dilatation_and_force).
+// Peridigm's normalizations are 1 (its "scaling off"): the moment conditions already fix both
+// functions' scale.
+struct ReferenceState {
+  double* lambda = nullptr;      // 6 per point: Lagrange_Multiplier_Dilatation_1..6
+  double* tau = nullptr;         // 6 per point: Lagrange_Multiplier_Deviatoric_1..6
+  double* omega_norm = nullptr;  // Dilatation_Normalization
+  double* sigma_norm = nullptr;  // Deviatoric_Normalization
+  double* m = nullptr;           // Weighted_Volume
+  double* damage_sum = nullptr;  // sum of bond damage at the last computation
+};
+
+inline double point_damage_sum(int i, const int* offsets, const float* bond_damage) {
+  double sum = 0.0;
+  if (bond_damage)
+    for (int bnd = offsets[i]; bnd < offsets[i + 1]; ++bnd) sum += bond_damage[bnd];
+  return sum;
+}
+
+template <class Omega0, class Sigma0>
+Solve reference_state_point(int i, const int* offsets, const int* neighbors, const double* x, const double* volume,
+                            const float* bond_damage, const double* horizon, const Omega0& omega0,
+                            const Sigma0& sigma0, const ReferenceState& s) {
+  double* lambda = s.lambda + kMultipliers * i;
+  double* tau = s.tau + kMultipliers * i;
+  const Solve how = point_multipliers(i, offsets, neighbors, x, volume, bond_damage, horizon[i], omega0, sigma0, lambda, tau);
+  s.omega_norm[i] = 1.0;
+  s.sigma_norm[i] = 1.0;
+  s.m[i] = point_weighted_volume(i, offsets, neighbors, x, volume, bond_damage, horizon[i], sigma0, tau, s.sigma_norm[i]);
+  if (s.damage_sum) s.damage_sum[i] = point_damage_sum(i, offsets, bond_damage);
+  return how;
+}
+
+// Every point of [begin, end); returns how many needed the least-squares fallback.
+template <class Omega0, class Sigma0>
+int reference_state(int begin, int end, const int* offsets, const int* neighbors, const double* x, const double* volume,
+                    const float* bond_damage, const double* horizon, const Omega0& omega0, const Sigma0& sigma0,
+                    const ReferenceState& s) {
+  int fallback = 0;
+  for (int i = begin; i < end; ++i)
+    fallback += reference_state_point(i, offsets, neighbors, x, volume, bond_damage, horizon, omega0, sigma0, s) ==
+                Solve::LeastSquares;
+  return fallback;
+}
+
+// Dilatation, PALS pressure and force of each point in one visit of its bonds, and optionally the
+// energy density W_i (J/m^3, Peridigm's Stored_Elastic_Energy_Density) and the energy W_i V_i (J).
+// With bond damage, a point whose damage sum differs from the one its reference state was
+// computed with gets its multipliers and weighted volume recomputed from its surviving bonds
+// first (only such points: a contiguous float sum per point otherwise); `recomputed` (may be
+// null) counts them. `scratch`: 8 doubles per bond of the largest neighborhood.
+template <class Omega0, class Sigma0>
+void dilatation_and_force(int begin, int end, const int* offsets, const int* neighbors, const double* x,
+                          const double* y, const double* volume, const float* bond_damage, const double* horizon,
+                          double bulk, double shear, const Omega0& omega0, const Sigma0& sigma0,
+                          const ReferenceState& s, double* theta, double* pressure, double* force_density,
+                          double* energy_density, double* energy, double* scratch, int* recomputed) {
+  const double two_mu = 2.0 * shear;
+  for (int i = begin; i < end; ++i) {
+    const int first = offsets[i], count = offsets[i + 1] - first;
+    const int* nbr = neighbors + first;
+    const float* dmg = bond_damage ? bond_damage + first : nullptr;
+    if (dmg && s.damage_sum) {
+      double sum = 0.0;
+      for (int b = 0; b < count; ++b) sum += dmg[b];
+      if (sum != s.damage_sum[i]) {
+        reference_state_point(i, offsets, neighbors, x, volume, bond_damage, horizon, omega0, sigma0, s);
+        if (recomputed) ++*recomputed;
+      }
+    }
+    const double* lambda = s.lambda + kMultipliers * i;
+    const double* tau = s.tau + kMultipliers * i;
+    const double on = s.omega_norm[i], sn = s.sigma_norm[i], hi = horizon[i];
+    const double* xi = x + 3 * i;
+    const double* yi = y + 3 * i;
+    // Loop 1: bond geometry, influence functions, theta and S (MSL Sec. 3).
+    double th = 0.0, dev = 0.0;
+    for (int b = 0; b < count; ++b) {
+      const int j = nbr[b];
+      const double a = x[3 * j] - xi[0], bb = x[3 * j + 1] - xi[1], c = x[3 * j + 2] - xi[2];
+      const double zeta = std::sqrt(a * a + bb * bb + c * c);
+      const double ex = y[3 * j] - yi[0], ey = y[3 * j + 1] - yi[1], ez = y[3 * j + 2] - yi[2];
+      const double len = std::sqrt(ex * ex + ey * ey + ez * ez);
+      const double e = len - zeta;
+      const double omega = on * (omega0(zeta, hi) + dilatation_quadratic(lambda, a, bb, c));
+      const double sigma = sn * (sigma0(zeta, hi) + deviatoric_quadratic(tau, a, bb, c, zeta));
+      const double mu = dmg ? 1.0 - dmg[b] : 1.0;
+      th += mu * omega * zeta * e * volume[j];
+      dev += -mu * (two_mu * (sigma * zeta) / 3.0) * e * volume[j];
+      double* sb = scratch + 8 * b;
+      sb[0] = zeta, sb[1] = e, sb[2] = len, sb[3] = ex, sb[4] = ey, sb[5] = ez, sb[6] = omega, sb[7] = sigma;
+    }
+    // Peridigm adds the theta term last: p = sum(-(2G sigma |xi|/3) e V) + (K + 2G m/9) theta.
+    const double p = dev + (bulk + two_mu * s.m[i] / 9.0) * th;
+    theta[i] = th;
+    if (pressure) pressure[i] = p;
+    // Loop 2: force states and forces from the cached bond records.
+    const double vi = volume[i];
+    double fi0 = force_density[3 * i], fi1 = force_density[3 * i + 1], fi2 = force_density[3 * i + 2];
+    double w_dev = 0.0;
+    for (int b = 0; b < count; ++b) {
+      const int j = nbr[b];
+      const double* sb = scratch + 8 * b;
+      const double zeta = sb[0], e = sb[1], len = sb[2], omega = sb[6], sigma = sb[7];
+      const double mu = dmg ? 1.0 - dmg[b] : 1.0;
+      const double eps = e - th * zeta / 3.0;
+      const double t = mu * (p * omega * zeta + two_mu * sigma * eps);
+      const double ratio = len > 0.0 ? t / len : 0.0;
+      const double fx = ratio * sb[3], fy = ratio * sb[4], fz = ratio * sb[5];
+      const double vj = volume[j];
+      fi0 += fx * vj;
+      fi1 += fy * vj;
+      fi2 += fz * vj;
+      force_density[3 * j] -= fx * vi;
+      force_density[3 * j + 1] -= fy * vi;
+      force_density[3 * j + 2] -= fz * vi;
+      if (energy_density || energy) w_dev += mu * sigma * eps * eps * vj;
+    }
+    force_density[3 * i] = fi0, force_density[3 * i + 1] = fi1, force_density[3 * i + 2] = fi2;
+    // W = K theta^2 / 2 + G sum sigma eps^2 V (Peridigm's Pals: no 1/2 on the deviatoric sum).
+    const double w = 0.5 * bulk * th * th + shear * w_dev;
+    if (energy_density) energy_density[i] = w;
+    if (energy) energy[i] = w * vi;
+  }
+}
+
+}  // namespace kerf::pals

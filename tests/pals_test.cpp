@@ -1,0 +1,393 @@
+// PALS kernels (materials/pals/pals_kernels.hpp): a neighborhood solved by hand, the moment
+// conditions on random neighborhoods, the symmetric interior of a lattice, bond damage
+// (multipliers recomputed from the surviving bonds keep the local response), and the surface
+// effect on a cube under uniaxial strain, PALS against LPS.
+#include "materials/elastic/lps_kernels.hpp"
+#include "materials/pals/pals_kernels.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+namespace {
+
+namespace pals = kerf::pals;
+const auto kOne = [](double, double) { return 1.0; };
+
+struct Body {
+  std::vector<double> x, y, vol, h;
+  std::vector<int> offsets{0}, neighbors;
+  int n() const { return static_cast<int>(vol.size()); }
+};
+
+Body make_body(const std::vector<std::array<double, 3>>& pts, const std::vector<double>& vol, double horizon) {
+  Body b;
+  for (const auto& p : pts) b.x.insert(b.x.end(), p.begin(), p.end());
+  b.y = b.x;
+  b.vol = vol;
+  b.h.assign(pts.size(), horizon);
+  const int n = static_cast<int>(pts.size());
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      double d2 = 0;
+      for (int d = 0; d < 3; ++d) d2 += (pts[j][d] - pts[i][d]) * (pts[j][d] - pts[i][d]);
+      if (j != i && d2 <= horizon * horizon) b.neighbors.push_back(j);
+    }
+    b.offsets.push_back(static_cast<int>(b.neighbors.size()));
+  }
+  return b;
+}
+
+// n^3 lattice, spacing 1, unit volumes, spherical horizon.
+Body lattice(int n, double horizon) {
+  std::vector<std::array<double, 3>> pts;
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) pts.push_back({double(i), double(j), double(k)});
+  return make_body(pts, std::vector<double>(pts.size(), 1.0), horizon);
+}
+
+struct PalsState {
+  std::vector<double> lambda, tau, on, sn, m, dsum;
+  pals::ReferenceState view() {
+    pals::ReferenceState s;
+    s.lambda = lambda.data(), s.tau = tau.data(), s.omega_norm = on.data(), s.sigma_norm = sn.data();
+    s.m = m.data(), s.damage_sum = dsum.data();
+    return s;
+  }
+};
+
+template <class W0, class S0>
+PalsState reference(const Body& b, const float* damage, const W0& w0, const S0& s0) {
+  PalsState st;
+  const int n = b.n();
+  st.lambda.assign(6 * n, -9), st.tau.assign(6 * n, -9), st.on.assign(n, -9), st.sn.assign(n, -9), st.m.assign(n, -9),
+      st.dsum.assign(n, -9);
+  pals::reference_state(0, n, b.offsets.data(), b.neighbors.data(), b.x.data(), b.vol.data(), damage, b.h.data(), w0, s0,
+                        st.view());
+  return st;
+}
+
+struct PalsOut {
+  std::vector<double> theta, p, f, w, energy;
+  int recomputed = 0;
+};
+
+template <class W0, class S0>
+PalsOut run_pals(const Body& b, PalsState& st, const float* damage, double K, double G, const W0& w0, const S0& s0) {
+  PalsOut o;
+  const int n = b.n();
+  o.theta.assign(n, -1), o.p.assign(n, -1), o.f.assign(3 * n, 0.0), o.w.assign(n, -1), o.energy.assign(n, -1);
+  int widest = 0;
+  for (int i = 0; i < n; ++i) widest = std::max(widest, b.offsets[i + 1] - b.offsets[i]);
+  std::vector<double> scratch(8 * static_cast<size_t>(widest) + 8);
+  pals::dilatation_and_force(0, n, b.offsets.data(), b.neighbors.data(), b.x.data(), b.y.data(), b.vol.data(), damage,
+                             b.h.data(), K, G, w0, s0, st.view(), o.theta.data(), o.p.data(), o.f.data(), o.w.data(),
+                             o.energy.data(), scratch.data(), &o.recomputed);
+  return o;
+}
+
+// The six strain modes the moment conditions match: uniaxial xx, yy, zz and simple shears.
+// Returns the local energy density for strain amplitude eps.
+double apply_mode(Body& b, int mode, double eps, double K, double G) {
+  for (int i = 0; i < b.n(); ++i) {
+    const double* x = &b.x[3 * i];
+    double* y = &b.y[3 * i];
+    for (int d = 0; d < 3; ++d) y[d] = x[d];
+    switch (mode) {
+      case 0: y[0] += eps * x[0]; break;
+      case 1: y[1] += eps * x[1]; break;
+      case 2: y[2] += eps * x[2]; break;
+      case 3: y[0] += eps * x[1]; break;  // gamma_xy = eps
+      case 4: y[0] += eps * x[2]; break;
+      case 5: y[1] += eps * x[2]; break;
+    }
+  }
+  // Uniaxial strain: (K + 4G/3) eps^2 / 2; simple shear gamma: G gamma^2 / 2.
+  return mode < 3 ? 0.5 * (K + 4.0 * G / 3.0) * eps * eps : 0.5 * G * eps * eps;
+}
+
+// Moments of the influence functions of point i over its surviving bonds.
+void moments(const Body& b, const PalsState& st, const float* damage, int i, double* dil, double* dev) {
+  for (int k = 0; k < 6; ++k) dil[k] = dev[k] = 0;
+  const double* lam = &st.lambda[6 * i];
+  const double* tau = &st.tau[6 * i];
+  for (int bd = b.offsets[i]; bd < b.offsets[i + 1]; ++bd) {
+    const int j = b.neighbors[bd];
+    const double mu = damage ? 1.0 - damage[bd] : 1.0;
+    const double a = b.x[3 * j] - b.x[3 * i], bb = b.x[3 * j + 1] - b.x[3 * i + 1], c = b.x[3 * j + 2] - b.x[3 * i + 2];
+    const double r = std::sqrt(a * a + bb * bb + c * c);
+    const double omega = 1.0 + pals::dilatation_quadratic(lam, a, bb, c);
+    const double sigma = 1.0 + pals::deviatoric_quadratic(tau, a, bb, c, r);
+    const double q[6] = {a * a, bb * bb, c * c, 2 * a * bb, 2 * a * c, 2 * bb * c};
+    const double d[6] = {a * a / r - r / 3, bb * bb / r - r / 3, c * c / r - r / 3, 2 * a * bb / r, 2 * a * c / r, 2 * bb * c / r};
+    for (int k = 0; k < 6; ++k) {
+      dil[k] += mu * omega * q[k] * b.vol[j];
+      dev[k] += mu * sigma * d[k] * d[k] * b.vol[j];
+    }
+  }
+}
+
+const double kDil[6] = {1, 1, 1, 0, 0, 0};
+const double kDev[6] = {2.0 / 3, 2.0 / 3, 2.0 / 3, 2, 2, 2};
+
+}  // namespace
+
+TEST(PalsKernels, SixAxisNeighborsByHand) {
+  // A point with one neighbor at unit distance along each of +-x, +-y, +-z (unit volumes): the
+  // shear modes have no bond (A_kk = 0) and drop out; lambda_xx = (1 - 2)/2 = -1/2, so omega = 1/2
+  // on every bond and sum omega a^2 V = 1; B(tau, tau, tau) = 8 tau / 9 = 2/3 - 4/3 gives
+  // tau = -3/4, sigma = 1 - (3/4)(4/9 + 1/9 + 1/9) = 1/2, and m = sum sigma |xi|^2 V = 3.
+  Body b = make_body({{0, 0, 0}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}},
+                     std::vector<double>(7, 1.0), 1.0);
+  PalsState st = reference(b, nullptr, kOne, kOne);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(st.lambda[k], -0.5, 1e-15);
+    EXPECT_NEAR(st.tau[k], -0.75, 1e-15);
+  }
+  for (int k = 3; k < 6; ++k) {
+    EXPECT_EQ(st.lambda[k], 0.0);
+    EXPECT_EQ(st.tau[k], 0.0);
+  }
+  EXPECT_NEAR(st.m[0], 3.0, 1e-14);
+  EXPECT_EQ(st.on[0], 1.0);
+  EXPECT_EQ(st.sn[0], 1.0);
+  // Uniaxial strain along x: theta = 2 (1/2) eps = eps, W = (K + 4G/3) eps^2 / 2 exactly; the
+  // x bonds have eps = 2 eps/3, the others -eps/3: G (1/2)(2 (4/9) + 4 (1/9)) eps^2 = 2 G eps^2/3.
+  const double K = 7.0, G = 3.0, eps = 1e-3;
+  b.y = b.x;
+  for (int i = 0; i < b.n(); ++i) b.y[3 * i] *= 1 + eps;
+  PalsOut o = run_pals(b, st, nullptr, K, G, kOne, kOne);
+  const double e = (1 + eps) - 1;  // the bond extension in floating point
+  EXPECT_NEAR(o.theta[0], e, 1e-15);
+  EXPECT_NEAR(o.w[0], 0.5 * K * e * e + 2.0 / 3.0 * G * e * e, 1e-15);
+  EXPECT_NEAR(o.energy[0], o.w[0] * b.vol[0], 0.0);
+  // PALS pressure: (K + 2G m/9) theta - (2G/3) sum sigma |xi| e V = (K + 2G/3) e - (2G/3)(1/2)(2e).
+  EXPECT_NEAR(o.p[0], K * e, 1e-13);
+}
+
+TEST(PalsKernels, MomentConditionsHoldOnRandomNeighborhoods) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), v(0.5, 1.5);
+  for (int trial = 0; trial < 20; ++trial) {
+    // A centre point and 40-120 neighbors in a ball (a half-ball every other trial: a surface).
+    std::vector<std::array<double, 3>> pts{{0, 0, 0}};
+    std::vector<double> vol{1.0};
+    const int count = 40 + 5 * trial;
+    while (static_cast<int>(pts.size()) < count + 1) {
+      std::array<double, 3> p{u(rng), u(rng), u(rng)};
+      if (p[0] * p[0] + p[1] * p[1] + p[2] * p[2] > 1 || (trial % 2 && p[2] < 0)) continue;
+      pts.push_back(p);
+      vol.push_back(0.01 * v(rng));
+    }
+    Body b = make_body(pts, vol, 1.0);
+    for (int which = 0; which < 2; ++which) {
+      PalsState st = which ? reference(b, nullptr, [](double z, double h) { return std::exp(-z * z / (h * h)); },
+                                       [](double z, double h) { return z < 0.5 * h ? 1.0 : 4 * (z / h) * (1 - z / h); })
+                           : reference(b, nullptr, kOne, kOne);
+      // The moments with the trial functions as used above.
+      double dil[6] = {0}, dev[6] = {0};
+      const double* lam = &st.lambda[0];
+      const double* tau = &st.tau[0];
+      for (int bd = b.offsets[0]; bd < b.offsets[1]; ++bd) {
+        const int j = b.neighbors[bd];
+        const double a = b.x[3 * j], bb = b.x[3 * j + 1], c = b.x[3 * j + 2];
+        const double r = std::sqrt(a * a + bb * bb + c * c);
+        const double w0 = which ? std::exp(-r * r) : 1.0;
+        const double s0 = which ? (r < 0.5 ? 1.0 : 4 * r * (1 - r)) : 1.0;
+        const double omega = w0 + pals::dilatation_quadratic(lam, a, bb, c);
+        const double sigma = s0 + pals::deviatoric_quadratic(tau, a, bb, c, r);
+        const double q[6] = {a * a, bb * bb, c * c, 2 * a * bb, 2 * a * c, 2 * bb * c};
+        const double d[6] = {a * a / r - r / 3, bb * bb / r - r / 3, c * c / r - r / 3, 2 * a * bb / r, 2 * a * c / r, 2 * bb * c / r};
+        for (int k = 0; k < 6; ++k) {
+          dil[k] += omega * q[k] * b.vol[j];
+          dev[k] += sigma * d[k] * d[k] * b.vol[j];
+        }
+      }
+      for (int k = 0; k < 6; ++k) {
+        EXPECT_NEAR(dil[k], kDil[k], 1e-10) << "trial " << trial << " mode " << k;
+        EXPECT_NEAR(dev[k], kDev[k], 1e-10) << "trial " << trial << " mode " << k;
+      }
+    }
+  }
+}
+
+TEST(PalsKernels, SymmetricInteriorNeighborhood) {
+  // The centre of a 9^3 lattice (delta = 3.015): cubic symmetry makes the three normal
+  // multipliers equal and the shear ones of omega zero; with the trial function omega0 = 3/m
+  // (LPS's normalization, already satisfying sum omega xi (x) xi V = I there) they vanish.
+  Body b = lattice(9, 3.015);
+  const int c = 4 + 9 * (4 + 9 * 4);
+  PalsState st = reference(b, nullptr, kOne, kOne);
+  const double* lam = &st.lambda[6 * c];
+  const double* tau = &st.tau[6 * c];
+  EXPECT_NEAR(lam[1], lam[0], 1e-12 * std::fabs(lam[0]));
+  EXPECT_NEAR(lam[2], lam[0], 1e-12 * std::fabs(lam[0]));
+  for (int k = 3; k < 6; ++k) EXPECT_NEAR(lam[k], 0.0, 1e-12 * std::fabs(lam[0]));
+  EXPECT_NEAR(tau[1], tau[0], 1e-12 * std::fabs(tau[0]));
+  EXPECT_NEAR(tau[2], tau[0], 1e-12 * std::fabs(tau[0]));
+  EXPECT_NEAR(tau[4], tau[3], 1e-12 * std::fabs(tau[3]));
+  EXPECT_NEAR(tau[5], tau[3], 1e-12 * std::fabs(tau[3]));
+  std::vector<double> m(b.n());
+  kerf::lps::weighted_volume(0, b.n(), b.offsets.data(), b.neighbors.data(), b.x.data(), b.vol.data(), b.h.data(), kOne,
+                             m.data());
+  const double w0 = 3.0 / m[c];
+  PalsState scaled = reference(b, nullptr, [w0](double, double) { return w0; }, kOne);
+  for (int k = 0; k < 6; ++k) EXPECT_NEAR(scaled.lambda[6 * c + k], 0.0, 1e-14 * w0) << k;
+  // Uniform expansion: PALS and LPS give the same interior energy density 9 K eps^2 / 2.
+  const double K = 5.0, G = 2.0, eps = 1e-4;
+  for (int i = 0; i < 3 * b.n(); ++i) b.y[i] = b.x[i] * (1 + eps);
+  PalsOut o = run_pals(b, st, nullptr, K, G, kOne, kOne);
+  EXPECT_NEAR(o.theta[c], 3 * eps, 1e-9 * eps);
+  EXPECT_NEAR(o.w[c], 4.5 * K * eps * eps, 1e-6 * 4.5 * K * eps * eps);
+}
+
+TEST(PalsKernels, ForceIsEnergyGradientAndConservesMomentum) {
+  // Random small body, random deformation: f_i V_i = -dE/dy_i with E = sum_i W_i V_i (central
+  // differences), and sum_i f_i V_i = 0.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<std::array<double, 3>> pts;
+  std::vector<double> vol;
+  for (int i = 0; i < 40; ++i) pts.push_back({u(rng), u(rng), u(rng)}), vol.push_back(0.02 + 0.01 * u(rng));
+  Body b = make_body(pts, vol, 0.55);
+  for (auto& y : b.y) y += 0.01 * (u(rng) - 0.5);
+  std::vector<float> damage(b.neighbors.size(), 0.0f);
+  for (size_t k = 0; k < damage.size(); k += 5) damage[k] = 1.0f;  // some broken bonds too
+  const double K = 3.0, G = 1.5;
+  PalsState st = reference(b, damage.data(), kOne, kOne);
+  PalsOut o = run_pals(b, st, damage.data(), K, G, kOne, kOne);
+  EXPECT_EQ(o.recomputed, 0);  // the reference state already had this damage
+  double sum[3] = {0, 0, 0};
+  for (int i = 0; i < b.n(); ++i)
+    for (int d = 0; d < 3; ++d) sum[d] += o.f[3 * i + d] * b.vol[i];
+  auto total = [&](const Body& bb) {
+    PalsOut r = run_pals(bb, st, damage.data(), K, G, kOne, kOne);
+    double e = 0;
+    for (double v : r.energy) e += v;
+    return e;
+  };
+  double fmax = 0;
+  for (double f : o.f) fmax = std::max(fmax, std::fabs(f));
+  for (int d = 0; d < 3; ++d) EXPECT_NEAR(sum[d], 0.0, 1e-12 * fmax);
+  for (int i : {0, 7, 23}) {
+    for (int d = 0; d < 3; ++d) {
+      Body p = b, m = b;
+      const double h = 1e-6;
+      p.y[3 * i + d] += h, m.y[3 * i + d] -= h;
+      const double grad = (total(p) - total(m)) / (2 * h);
+      EXPECT_NEAR(o.f[3 * i + d] * b.vol[i], -grad, 1e-6 * fmax * b.vol[i]) << "point " << i << " dir " << d;
+    }
+  }
+}
+
+TEST(PalsKernels, BrokenBondsRecomputeMultipliersAndKeepTheLocalResponse) {
+  // The centre point of a 9^3 lattice loses every bond to x > 0 (a crack face through it) and
+  // a further random quarter of the rest. After the next force evaluation its multipliers come
+  // from the surviving bonds: the moment conditions hold over them, and each of the six strain
+  // modes gives the local energy density again (to first order in eps). Stale multipliers (from
+  // the intact neighborhood) would not. Points whose bonds did not change keep their values bit
+  // for bit.
+  Body b = lattice(9, 3.015);
+  const int c = 4 + 9 * (4 + 9 * 4);
+  const double K = 5.0, G = 2.0, eps = 1e-7;
+  std::vector<float> damage(b.neighbors.size(), 0.0f);
+  PalsState st = reference(b, damage.data(), kOne, kOne);
+  const PalsState intact = st;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int bd = b.offsets[c]; bd < b.offsets[c + 1]; ++bd) {
+    const int j = b.neighbors[bd];
+    if (b.x[3 * j] > b.x[3 * c] || u(rng) < 0.25) damage[bd] = 1.0f;
+  }
+  int broken = 0;
+  for (int bd = b.offsets[c]; bd < b.offsets[c + 1]; ++bd) broken += damage[bd] == 1.0f;
+  ASSERT_GT(broken, (b.offsets[c + 1] - b.offsets[c]) / 2);
+  for (int mode = 0; mode < 6; ++mode) {
+    PalsState s = st;
+    const double w_local = apply_mode(b, mode, eps, K, G);
+    PalsOut o = run_pals(b, s, damage.data(), K, G, kOne, kOne);
+    EXPECT_EQ(o.recomputed, 1) << "only the damaged point is recomputed";
+    EXPECT_NEAR(o.w[c], w_local, 1e-6 * w_local) << "mode " << mode;
+    if (mode == 0) {
+      double dil[6], dev[6];
+      moments(b, s, damage.data(), c, dil, dev);
+      for (int k = 0; k < 6; ++k) {
+        EXPECT_NEAR(dil[k], kDil[k], 1e-10);
+        EXPECT_NEAR(dev[k], kDev[k], 1e-10);
+      }
+      for (int i = 0; i < b.n(); ++i) {
+        if (i == c) continue;
+        for (int k = 0; k < 6; ++k) ASSERT_EQ(s.lambda[6 * i + k], intact.lambda[6 * i + k]);
+      }
+      EXPECT_EQ(s.dsum[c], double(broken));
+    }
+    // The same damage with the intact point's multipliers (what a model that never recomputes
+    // does): the response is off.
+    PalsState stale = intact;
+    stale.dsum[c] = broken;  // pretend it is up to date
+    PalsOut w = run_pals(b, stale, damage.data(), K, G, kOne, kOne);
+    EXPECT_GT(std::fabs(w.w[c] / w_local - 1), 0.05) << "mode " << mode;
+  }
+}
+
+TEST(PalsKernels, CubeSurfaceModuliAgainstLps) {
+  // A 12^3 lattice (delta = 3.015 dx) in uniaxial strain u = eps x and in simple shear u = gamma y
+  // e_x: the effective modulus 2 W / eps^2 of every point against the local value (K + 4G/3, G).
+  // Bulk: at least a horizon from every face; face, edge, corner: on one, two or three faces.
+  // PALS must be within 1% everywhere (measured ~1e-6: first order in eps); LPS is printed and
+  // must show its surface error (regression/README.md has the table).
+  const int n = 12;
+  Body b = lattice(n, 3.015);
+  const double K = 130e9, G = 78e9;
+  PalsState st = reference(b, nullptr, kOne, kOne);
+  std::vector<double> m(b.n());
+  kerf::lps::weighted_volume(0, b.n(), b.offsets.data(), b.neighbors.data(), b.x.data(), b.vol.data(), b.h.data(), kOne,
+                             m.data());
+  int widest = 0;
+  for (int i = 0; i < b.n(); ++i) widest = std::max(widest, b.offsets[i + 1] - b.offsets[i]);
+  std::vector<double> scratch(6 * static_cast<size_t>(widest));
+  auto category = [&](int i) {
+    int on = 0;
+    bool deep = true;
+    for (int d = 0; d < 3; ++d) {
+      const double v = b.x[3 * i + d];
+      on += v == 0 || v == n - 1;
+      deep = deep && v >= 3.015 && v <= n - 1 - 3.015;
+    }
+    return deep ? 0 : on > 0 ? on : -1;  // 0 bulk, 1 face, 2 edge, 3 corner; -1 other near-surface points
+  };
+  const char* names[4] = {"bulk", "face", "edge", "corner"};
+  for (int mode : {0, 3}) {
+    const double eps = 1e-6;
+    const double w_local = apply_mode(b, mode, eps, K, G);
+    PalsOut o = run_pals(b, st, nullptr, K, G, kOne, kOne);
+    std::vector<double> theta(b.n()), f(3 * b.n()), energy(b.n());
+    kerf::lps::dilatation_and_force(0, b.n(), b.offsets.data(), b.neighbors.data(), b.x.data(), b.y.data(), b.vol.data(),
+                                    nullptr, m.data(), b.h.data(), K, G, kOne, theta.data(), f.data(), energy.data(),
+                                    scratch.data());
+    double worst_pals[4] = {0, 0, 0, 0}, worst_lps[4] = {0, 0, 0, 0}, worst_pals_all = 0;
+    for (int i = 0; i < b.n(); ++i) {
+      const double ep = o.w[i] / w_local - 1, el = energy[i] / b.vol[i] / w_local - 1;
+      worst_pals_all = std::max(worst_pals_all, std::fabs(ep));
+      const int k = category(i);
+      if (k < 0) continue;
+      if (std::fabs(ep) > std::fabs(worst_pals[k])) worst_pals[k] = ep;
+      if (std::fabs(el) > std::fabs(worst_lps[k])) worst_lps[k] = el;
+    }
+    std::printf("%s, effective modulus error (worst signed, relative):\n", mode == 0 ? "uniaxial strain xx" : "simple shear xy");
+    for (int k = 0; k < 4; ++k)
+      std::printf("  %-6s  PALS %+.2e   LPS %+.2e\n", names[k], worst_pals[k], worst_lps[k]);
+    EXPECT_LT(worst_pals_all, 0.01);
+    for (int k = 0; k < 4; ++k) EXPECT_LT(std::fabs(worst_pals[k]), 1e-4);
+    // LPS: its lattice error in the bulk (the discrete neighborhood is not isotropic, 7-11% at
+    // delta = 3 dx), far larger at faces and edges (22-30%).
+    EXPECT_GT(std::fabs(worst_lps[1]), 1.5 * std::fabs(worst_lps[0]));
+    EXPECT_GT(std::fabs(worst_lps[2]), 1.5 * std::fabs(worst_lps[0]));
+  }
+}
