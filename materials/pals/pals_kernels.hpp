@@ -30,6 +30,8 @@
 // weighted volume and force), so intact neighborhoods give its values to round-off.
 #include <Eigen/Dense>
 
+#include "core/simd.hpp"
+
 #include <cmath>
 
 namespace kerf::pals {
@@ -47,6 +49,15 @@ inline double deviatoric_quadratic(const double* tau, double a, double b, double
   const double d0 = a * a / r - avg, d1 = b * b / r - avg, d2 = c * c / r - avg;
   const double d3 = 2 * a * b / r, d4 = 2 * a * c / r, d5 = 2 * b * c / r;
   return tau[0] * d0 * d0 + tau[1] * d1 * d1 + tau[2] * d2 * d2 + tau[3] * d3 * d3 + tau[4] * d4 * d4 + tau[5] * d5 * d5;
+}
+
+// The same from the squared components and 1/r^2 (one division instead of seven; the force
+// loop's form): d_0 = (2a^2 - b^2 - c^2) / (3r), d_3 = 2ab / r, ...
+inline double deviatoric_quadratic_squares(const double* tau, double a2, double b2, double c2, double ab, double ac,
+                                           double bc, double inv_r2) {
+  const double n0 = 2 * a2 - b2 - c2, n1 = 2 * b2 - a2 - c2, n2 = 2 * c2 - a2 - b2;
+  return inv_r2 * ((tau[0] * n0 * n0 + tau[1] * n1 * n1 + tau[2] * n2 * n2) * (1.0 / 9.0) +
+                   4.0 * (tau[3] * ab * ab + tau[4] * ac * ac + tau[5] * bc * bc));
 }
 
 // How a point's systems were solved.
@@ -195,6 +206,36 @@ int reference_state(int begin, int end, const int* offsets, const int* neighbors
   return fallback;
 }
 
+// One bond's share of point i's sums (MSL Sec. 3; Peridigm's arithmetic and order), for one
+// bond (T = double) or two (T = v2d): omega and sigma with the point's multipliers, the
+// extension e, and the theta and PALS-pressure terms mu omega |xi| e V, -mu (2G sigma |xi|/3) e V.
+// sigma's deviatoric part from the squares and 1/|xi|^2 (deviatoric_quadratic_squares).
+struct Influence {
+  const double* lambda;
+  const double* tau;
+  double omega_norm, sigma_norm, two_mu;
+};
+template <class T>
+struct BondTerms {
+  T e, omega, sigma, theta_term, pressure_term;
+};
+template <class T>
+inline BondTerms<T> bond_terms(const Influence& c, T a, T b, T cc, T zeta2, T zeta, T len, T w0, T s0, T mu, T vj) {
+  const double* l = c.lambda;
+  const double* t = c.tau;
+  const T a2 = a * a, b2 = b * b, c2 = cc * cc, ab = a * b, ac = a * cc, bc = b * cc;
+  BondTerms<T> r;
+  r.e = len - zeta;
+  r.omega = c.omega_norm * (w0 + l[0] * a2 + l[1] * b2 + l[2] * c2 + 2.0 * (l[3] * ab + l[4] * ac + l[5] * bc));
+  const T n0 = 2.0 * a2 - b2 - c2, n1 = 2.0 * b2 - a2 - c2, n2 = 2.0 * c2 - a2 - b2;
+  const T inv_r2 = 1.0 / zeta2;
+  r.sigma = c.sigma_norm * (s0 + inv_r2 * ((t[0] * n0 * n0 + t[1] * n1 * n1 + t[2] * n2 * n2) * (1.0 / 9.0) +
+                                           4.0 * (t[3] * ab * ab + t[4] * ac * ac + t[5] * bc * bc)));
+  r.theta_term = mu * r.omega * zeta * r.e * vj;
+  r.pressure_term = -mu * (c.two_mu * (r.sigma * zeta) / 3.0) * r.e * vj;
+  return r;
+}
+
 // Dilatation, PALS pressure and force of each point in one visit of its bonds, and optionally the
 // energy density W_i (J/m^3, Peridigm's Stored_Elastic_Energy_Density) and the energy W_i V_i (J).
 // With bond damage, a point whose damage sum differs from the one its reference state was
@@ -225,39 +266,80 @@ void dilatation_and_force(int begin, int end, const int* offsets, const int* nei
     const double on = s.omega_norm[i], sn = s.sigma_norm[i], hi = horizon[i];
     const double* xi = x + 3 * i;
     const double* yi = y + 3 * i;
-    // Loop 1: bond geometry, influence functions, theta and S (MSL Sec. 3).
+    // Loop 1: bond geometry, influence functions, theta and S (MSL Sec. 3), two bonds at a time
+    // (packed SSE2 square roots and divisions, core/simd.hpp); the sums stay in bond order.
     double th = 0.0, dev = 0.0;
-    for (int b = 0; b < count; ++b) {
+    const Influence coeff{lambda, tau, on, sn, two_mu};
+    int b = 0;
+    for (; b + 2 <= count; b += 2) {
+      const int j0 = nbr[b], j1 = nbr[b + 1];
+      const BondPair g = gather_bond_pair(x, y, i, j0, j1);
+      const v2d zeta2 = g.dx * g.dx + g.dy * g.dy + g.dz * g.dz, zeta = sqrt2(zeta2);
+      const v2d len = sqrt2(g.ex * g.ex + g.ey * g.ey + g.ez * g.ez);
+      const v2d w0 = {omega0(zeta[0], hi), omega0(zeta[1], hi)}, s0 = {sigma0(zeta[0], hi), sigma0(zeta[1], hi)};
+      const v2d mu = dmg ? v2d{1.0 - dmg[b], 1.0 - dmg[b + 1]} : v2d{1.0, 1.0};
+      const BondTerms<v2d> r = bond_terms(coeff, g.dx, g.dy, g.dz, zeta2, zeta, len, w0, s0, mu, v2d{volume[j0], volume[j1]});
+      th += r.theta_term[0];
+      th += r.theta_term[1];
+      dev += r.pressure_term[0];
+      dev += r.pressure_term[1];
+      for (int l = 0; l < 2; ++l) {
+        double* sb = scratch + 8 * (b + l);
+        sb[0] = zeta[l], sb[1] = r.e[l], sb[2] = len[l], sb[3] = g.ex[l], sb[4] = g.ey[l], sb[5] = g.ez[l];
+        sb[6] = r.omega[l], sb[7] = r.sigma[l];
+      }
+    }
+    for (; b < count; ++b) {
       const int j = nbr[b];
       const double a = x[3 * j] - xi[0], bb = x[3 * j + 1] - xi[1], c = x[3 * j + 2] - xi[2];
-      const double zeta = std::sqrt(a * a + bb * bb + c * c);
       const double ex = y[3 * j] - yi[0], ey = y[3 * j + 1] - yi[1], ez = y[3 * j + 2] - yi[2];
+      const double zeta2 = a * a + bb * bb + c * c, zeta = std::sqrt(zeta2);
       const double len = std::sqrt(ex * ex + ey * ey + ez * ez);
-      const double e = len - zeta;
-      const double omega = on * (omega0(zeta, hi) + dilatation_quadratic(lambda, a, bb, c));
-      const double sigma = sn * (sigma0(zeta, hi) + deviatoric_quadratic(tau, a, bb, c, zeta));
       const double mu = dmg ? 1.0 - dmg[b] : 1.0;
-      th += mu * omega * zeta * e * volume[j];
-      dev += -mu * (two_mu * (sigma * zeta) / 3.0) * e * volume[j];
+      const BondTerms<double> r =
+          bond_terms(coeff, a, bb, c, zeta2, zeta, len, omega0(zeta, hi), sigma0(zeta, hi), mu, volume[j]);
+      th += r.theta_term;
+      dev += r.pressure_term;
       double* sb = scratch + 8 * b;
-      sb[0] = zeta, sb[1] = e, sb[2] = len, sb[3] = ex, sb[4] = ey, sb[5] = ez, sb[6] = omega, sb[7] = sigma;
+      sb[0] = zeta, sb[1] = r.e, sb[2] = len, sb[3] = ex, sb[4] = ey, sb[5] = ez, sb[6] = r.omega, sb[7] = r.sigma;
     }
     // Peridigm adds the theta term last: p = sum(-(2G sigma |xi|/3) e V) + (K + 2G m/9) theta.
     const double p = dev + (bulk + two_mu * s.m[i] / 9.0) * th;
     theta[i] = th;
     if (pressure) pressure[i] = p;
-    // Loop 2: force states and forces from the cached bond records.
+    // Loop 2: the scalar force state over the deformed length, t / |y|, two bonds at a time
+    // (packed division), into the length's slot; then the forces.
+    for (int q = 0; q + 2 <= count; q += 2) {
+      double* s0 = scratch + 8 * q;
+      double* s1 = s0 + 8;
+      const v2d zeta = {s0[0], s1[0]}, e = {s0[1], s1[1]}, len = {s0[2], s1[2]};
+      const v2d omega = {s0[6], s1[6]}, sigma = {s0[7], s1[7]};
+      const v2d mu = dmg ? v2d{1.0 - dmg[q], 1.0 - dmg[q + 1]} : v2d{1.0, 1.0};
+      const v2d eps = e - th * zeta / 3.0;
+      const v2d t = mu * (p * omega * zeta + two_mu * sigma * eps);
+      const v2d safe = {len[0] > 0.0 ? len[0] : 1.0, len[1] > 0.0 ? len[1] : 1.0};
+      const v2d ratio = t / safe;
+      s0[2] = len[0] > 0.0 ? ratio[0] : 0.0;
+      s1[2] = len[1] > 0.0 ? ratio[1] : 0.0;
+      // eps is kept in the e slot for the energy.
+      s0[1] = eps[0], s1[1] = eps[1];
+    }
+    if (count % 2) {
+      double* sb = scratch + 8 * (count - 1);
+      const double mu = dmg ? 1.0 - dmg[count - 1] : 1.0;
+      const double eps = sb[1] - th * sb[0] / 3.0;
+      const double t = mu * (p * sb[6] * sb[0] + two_mu * sb[7] * eps);
+      sb[2] = sb[2] > 0.0 ? t / sb[2] : 0.0;
+      sb[1] = eps;
+    }
     const double vi = volume[i];
+    // f_i accumulated in registers (no j equals i), as in the LPS kernel.
     double fi0 = force_density[3 * i], fi1 = force_density[3 * i + 1], fi2 = force_density[3 * i + 2];
     double w_dev = 0.0;
-    for (int b = 0; b < count; ++b) {
-      const int j = nbr[b];
-      const double* sb = scratch + 8 * b;
-      const double zeta = sb[0], e = sb[1], len = sb[2], omega = sb[6], sigma = sb[7];
-      const double mu = dmg ? 1.0 - dmg[b] : 1.0;
-      const double eps = e - th * zeta / 3.0;
-      const double t = mu * (p * omega * zeta + two_mu * sigma * eps);
-      const double ratio = len > 0.0 ? t / len : 0.0;
+    for (int q = 0; q < count; ++q) {
+      const int j = nbr[q];
+      const double* sb = scratch + 8 * q;
+      const double ratio = sb[2];
       const double fx = ratio * sb[3], fy = ratio * sb[4], fz = ratio * sb[5];
       const double vj = volume[j];
       fi0 += fx * vj;
@@ -266,7 +348,10 @@ void dilatation_and_force(int begin, int end, const int* offsets, const int* nei
       force_density[3 * j] -= fx * vi;
       force_density[3 * j + 1] -= fy * vi;
       force_density[3 * j + 2] -= fz * vi;
-      if (energy_density || energy) w_dev += mu * sigma * eps * eps * vj;
+      if (energy_density || energy) {
+        const double mu = dmg ? 1.0 - dmg[q] : 1.0;
+        w_dev += mu * sb[7] * sb[1] * sb[1] * vj;
+      }
     }
     force_density[3 * i] = fi0, force_density[3 * i + 1] = fi1, force_density[3 * i + 2] = fi2;
     // W = K theta^2 / 2 + G sum sigma eps^2 V (Peridigm's Pals: no 1/2 on the deviatoric sum).
