@@ -31,7 +31,10 @@ class Pals : public Material {
                          "Discretization's Influence Function is not used by Pals",
                          kInfluenceChoices)
         .optional_string("Deviatoric Influence Function", "One",
-                         "trial influence function sigma0(|xi|, horizon) of the deviatoric extension", kInfluenceChoices);
+                         "trial influence function sigma0(|xi|, horizon) of the deviatoric extension", kInfluenceChoices)
+        .optional_double("Hourglass Coefficient", 0.0, "",
+                         "accepted for Peridigm decks, no effect: a correspondence-model parameter that Peridigm's Pals "
+                         "ignores too (its InterfaceAwareDamageModel decks give it)");
     return s;
   }
 

@@ -1,5 +1,5 @@
 # The initial record of Pals_multipliers (Kerf) against the first record of Peridigm's
-# regression/Pals_Simple_Shear gold file (Pals_multipliers_gold.e, made with first_record.py):
+# regression/Pals_Simple_Shear gold file (Pals_multipliers_gold.e, made with one_record.py):
 # the PALS Lagrange multipliers and normalizations, which depend on the reference configuration
 # only, so no QuasiStatic solver is needed to compare them. Tolerances of Peridigm's .comp for
 # element variables (relative 1e-6); the off-diagonal dilatation multipliers that vanish by
