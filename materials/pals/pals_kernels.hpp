@@ -5,13 +5,13 @@
 // points; `bond_damage` may be null (no damage model).
 //
 // PALS is the LPS energy with two influence functions per point instead of one: omega weights
-// the dilatation, sigma the deviatoric extension (MSL Sec. 3),
+// the dilatation, sigma the deviatoric extension (MSL),
 //   theta_i = sum_j mu_b omega_b |xi| e V_j,                        e = |y_j - y_i| - |xi|
 //   W_i     = K theta_i^2 / 2 + G sum_j mu_b sigma_b eps^2 V_j,      eps = e - theta_i |xi| / 3
 // (mu_b = 1 - bond damage). Each is a trial function plus a quadratic form in the bond whose six
 // coefficients (the Lagrange multipliers) are fixed per point from its reference neighborhood so
 // that the point reproduces the local values for the six strain modes whatever its
-// neighborhood's shape (MSL Sec. 4, the "matching deformations"):
+// neighborhood's shape (MSL's "matching deformations"):
 //   omega(xi) = omega0(|xi|) + sum_k lambda_k q_k(xi),  q = (a^2, b^2, c^2, 2ab, 2ac, 2bc)
 //   sigma(xi) = sigma0(|xi|) + sum_k tau_k d_k(xi)^2,   d = (a^2/r - r/3, b^2/r - r/3, c^2/r - r/3,
 //                                                           2ab/r, 2ac/r, 2bc/r)
@@ -23,11 +23,14 @@
 // A lambda = r_dil, B tau = r_dev per point:
 //   A_kl = sum mu q_k q_l V,   r_dil,k = target_k - sum mu omega0 q_k V
 //   B_kl = sum mu d_k^2 d_l^2 V, r_dev,k = target_k - sum mu sigma0 d_k^2 V.
-// The force state is dW/de (MSL Sec. 3, Peridigm's form with the "PALS pressure" p):
+// The force state is dW/de (Peridigm's form with the "PALS pressure" p):
 //   m_i = sum_j mu sigma |xi|^2 V_j,  S_i = sum_j mu sigma |xi| e V_j,
 //   p_i = (K + 2G m_i / 9) theta_i - (2G/3) S_i,   t_b = mu_b (p_i omega_b |xi| + 2G sigma_b eps_b).
-// Arithmetic and order follow Peridigm's pals.cxx (its Lagrange multipliers, normalizations,
-// weighted volume and force), so intact neighborhoods give its values to round-off.
+// The Lagrange multipliers, normalizations and weighted volume use Peridigm's pals.cxx arithmetic
+// and order (they match its gold file to 1e-14); the force loop is rearranged for speed (sigma
+// from the squared components and 1/|xi|^2, two bonds at a time) and agrees with Peridigm's
+// forces to round-off (4e-8 against its gold). Citations "MSL" name the paper's constructs (its
+// equation numbers were not at hand when this was written).
 #include <Eigen/Dense>
 
 #include "core/simd.hpp"
@@ -38,26 +41,17 @@ namespace kerf::pals {
 
 constexpr int kMultipliers = 6;
 
-// The dilatation influence function of a bond: omega0 + lambda . q (MSL Sec. 4).
+// The quadratic part lambda . q of the dilatation influence function of a bond.
 inline double dilatation_quadratic(const double* lambda, double a, double b, double c) {
   return lambda[0] * a * a + lambda[1] * b * b + lambda[2] * c * c + 2.0 * (lambda[3] * a * b + lambda[4] * a * c + lambda[5] * b * c);
 }
 
-// The deviatoric part of sigma: sum_k tau_k d_k^2 (MSL Sec. 4), r = |xi|.
+// The quadratic part sum_k tau_k d_k^2 of the deviatoric influence function, r = |xi|.
 inline double deviatoric_quadratic(const double* tau, double a, double b, double c, double r) {
   const double avg = r / 3.0;
   const double d0 = a * a / r - avg, d1 = b * b / r - avg, d2 = c * c / r - avg;
   const double d3 = 2 * a * b / r, d4 = 2 * a * c / r, d5 = 2 * b * c / r;
   return tau[0] * d0 * d0 + tau[1] * d1 * d1 + tau[2] * d2 * d2 + tau[3] * d3 * d3 + tau[4] * d4 * d4 + tau[5] * d5 * d5;
-}
-
-// The same from the squared components and 1/r^2 (one division instead of seven; the force
-// loop's form): d_0 = (2a^2 - b^2 - c^2) / (3r), d_3 = 2ab / r, ...
-inline double deviatoric_quadratic_squares(const double* tau, double a2, double b2, double c2, double ab, double ac,
-                                           double bc, double inv_r2) {
-  const double n0 = 2 * a2 - b2 - c2, n1 = 2 * b2 - a2 - c2, n2 = 2 * c2 - a2 - b2;
-  return inv_r2 * ((tau[0] * n0 * n0 + tau[1] * n1 * n1 + tau[2] * n2 * n2) * (1.0 / 9.0) +
-                   4.0 * (tau[3] * ab * ab + tau[4] * ac * ac + tau[5] * bc * bc));
 }
 
 // How a point's systems were solved.
@@ -206,10 +200,10 @@ int reference_state(int begin, int end, const int* offsets, const int* neighbors
   return fallback;
 }
 
-// One bond's share of point i's sums (MSL Sec. 3; Peridigm's arithmetic and order), for one
+// One bond's share of point i's sums, for one
 // bond (T = double) or two (T = v2d): omega and sigma with the point's multipliers, the
 // extension e, and the theta and PALS-pressure terms mu omega |xi| e V, -mu (2G sigma |xi|/3) e V.
-// sigma's deviatoric part from the squares and 1/|xi|^2 (deviatoric_quadratic_squares).
+// sigma's quadratic part from the squares and 1/|xi|^2: d_0 = (2a^2 - b^2 - c^2)/(3r), d_3 = 2ab/r, ...
 struct Influence {
   const double* lambda;
   const double* tau;
@@ -266,7 +260,7 @@ void dilatation_and_force(int begin, int end, const int* offsets, const int* nei
     const double on = s.omega_norm[i], sn = s.sigma_norm[i], hi = horizon[i];
     const double* xi = x + 3 * i;
     const double* yi = y + 3 * i;
-    // Loop 1: bond geometry, influence functions, theta and S (MSL Sec. 3), two bonds at a time
+    // Loop 1: bond geometry, influence functions, theta and S, two bonds at a time
     // (packed SSE2 square roots and divisions, core/simd.hpp); the sums stay in bond order.
     double th = 0.0, dev = 0.0;
     const Influence coeff{lambda, tau, on, sn, two_mu};
