@@ -391,3 +391,28 @@ TEST(PalsKernels, CubeSurfaceModuliAgainstLps) {
     EXPECT_GT(std::fabs(worst_lps[2]), 1.5 * std::fabs(worst_lps[0]));
   }
 }
+
+TEST(PalsKernels, TooFewSurvivingBondsFallBackToLeastSquares) {
+  // A point left with three bonds (x, y and a diagonal; every mode still has a bond, so none is
+  // dropped) cannot satisfy six moment conditions: A has rank 3 and the solve falls back to the
+  // minimum-norm least-squares multipliers, which are finite. With no bond left the multipliers
+  // are zero.
+  Body b = make_body({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.6, 0.6, 0.5}, {-1, 0, 0}, {0, 0, -1}}, std::vector<double>(6, 1.0),
+                     1.5);
+  std::vector<float> damage(b.neighbors.size(), 0.0f);
+  for (int bd = b.offsets[0]; bd < b.offsets[1]; ++bd)
+    if (b.neighbors[bd] >= 4) damage[bd] = 1.0f;
+  double lambda[6], tau[6];
+  const pals::Solve how = pals::point_multipliers(0, b.offsets.data(), b.neighbors.data(), b.x.data(), b.vol.data(),
+                                                  damage.data(), 1.5, kOne, kOne, lambda, tau);
+  EXPECT_EQ(how, pals::Solve::LeastSquares);
+  for (int k = 0; k < 6; ++k) EXPECT_TRUE(std::isfinite(lambda[k]) && std::isfinite(tau[k]));
+  for (int bd = b.offsets[0]; bd < b.offsets[1]; ++bd) damage[bd] = 1.0f;
+  EXPECT_EQ(pals::point_multipliers(0, b.offsets.data(), b.neighbors.data(), b.x.data(), b.vol.data(), damage.data(), 1.5,
+                                    kOne, kOne, lambda, tau),
+            pals::Solve::NoBonds);
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_EQ(lambda[k], 0.0);
+    EXPECT_EQ(tau[k], 0.0);
+  }
+}
