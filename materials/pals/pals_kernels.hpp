@@ -62,8 +62,8 @@ enum class Solve { Exact, LeastSquares, NoBonds };
 // (all bonds in a plane: A_kk / trace A < 1e-15) drops that mode from both systems, as Peridigm
 // does for 2D meshes. The systems are solved by LU with partial pivoting (Peridigm: LAPACK
 // dgetrf/dgetrs). Where damage leaves too few independent bonds for the conditions (reciprocal
-// condition number below 1e-12), the minimum-norm least-squares multipliers are used instead, so
-// a partly broken neighborhood keeps whatever moment conditions it can still satisfy; a point
+// condition number below 1e-12), the minimum-norm least-squares multipliers are used instead (the
+// moment conditions met as closely as the surviving bonds allow, in the least-squares sense); a point
 // with no surviving bond gets zero multipliers (it carries no force).
 template <class Omega0, class Sigma0>
 Solve point_multipliers(int i, const int* offsets, const int* neighbors, const double* x, const double* volume,
