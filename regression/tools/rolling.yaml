@@ -36,7 +36,7 @@ Peridigm:
       Axis Y: 1.0
       Axis Z: 0.0
       Position X: "-0.012 + 20.0*t"
-      Position Z: "0.05 - 0.0012"
+      Position Z: "0.05 - 0.0003"
       Rolling: ROLLING
       Friction Coefficient: 0.3
       Penalty Stiffness: 7.5e16
