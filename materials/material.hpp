@@ -11,6 +11,16 @@
 
 namespace kerf {
 
+// Receives a material's tangent, d(force density)/d(current position), one point-row at a time:
+// `vals` is 3 rows x (3 * ncols) columns, row-major, for the row point `row` (a local id, owned or
+// ghost) and the column points `cols` (local ids). The implicit solvers turn it into the stiffness
+// matrix; contributions to the same entry add up.
+class TangentSink {
+ public:
+  virtual ~TangentSink() = default;
+  virtual void add(int row, int ncols, const int* cols, const double* vals) = 0;
+};
+
 class Material {
  public:
   virtual ~Material() = default;
@@ -26,6 +36,14 @@ class Material {
   // Adds the internal force density of the block's bonds into Force_Density (owned and ghost
   // entries: the framework sums ghosts into their owners).
   virtual void compute_force(const BlockContext& block) = 0;
+
+  // Analytic tangent (implicit solvers). `reach`: 1 when a point's force depends only on its
+  // neighbors' positions (bond-based), 2 when also on its neighbors' neighbors (state-based).
+  virtual bool has_tangent() const { return false; }
+  virtual int tangent_reach() const { return 2; }
+  // Adds d f / d y of the block's bonds at the current positions (after compute_force's state,
+  // e.g. damage, is current) into `sink`.
+  virtual void add_tangent(const BlockContext& block, TangentSink& sink) {}
 
   virtual double density() const = 0;
   // Bulk modulus for the Silling-Askari stable time step estimate.

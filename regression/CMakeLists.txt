@@ -61,11 +61,18 @@ foreach(dir ${KERF_CASE_DIRS})
     if(NOT EXISTS ${comp})
       set(comp ${comps})
     endif()
+    # A folder with one gold file names its tests (Peridigm's two Bar_*_QS cases both write
+    # Bar.e); a folder with several names each by its gold file.
+    set(label ${name})
+    list(LENGTH golds ngolds)
+    if(ngolds EQUAL 1)
+      set(label ${case})
+    endif()
     foreach(np ${ranks})
-      set(test regression.${suite}.${name}.np${np})
+      set(test regression.${suite}.${label}.np${np})
       add_test(NAME ${test}
                COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh $<TARGET_FILE:kerf> $<TARGET_FILE:kerf-diff>
-                       ${KERF_MPIEXEC} ${np} ${CMAKE_CURRENT_BINARY_DIR}/runs/${suite}/${name}/np${np}
+                       ${KERF_MPIEXEC} ${np} ${CMAKE_CURRENT_BINARY_DIR}/runs/${suite}/${label}/np${np}
                        ${deck} ${name}.e ${gold} ${comp})
       set_tests_properties(${test} PROPERTIES LABELS "regression" PROCESSORS ${np} TIMEOUT 600)
     endforeach()

@@ -2,6 +2,7 @@
 // material. Arithmetic in lps_kernels.hpp.
 #include "core/errors.hpp"
 #include "materials/elastic/lps_kernels.hpp"
+#include "materials/elastic/lps_tangent.hpp"
 #include "materials/elastic_constants.hpp"
 #include "materials/material.hpp"
 #include "materials/material_common.hpp"
@@ -66,6 +67,21 @@ class Elastic : public Material {
     });
   }
 
+  bool has_tangent() const override { return true; }
+  void add_tangent(const BlockContext& b, TangentSink& sink) override {
+    FieldStore& f = *b.fields;
+    int largest = 0;
+    for (int i = b.begin; i < b.end; ++i) largest = std::max(largest, b.offsets[i + 1] - b.offsets[i]);
+    tangent_scratch_.resize(lps::tangent_scratch_size(largest));
+    tangent_cols_.resize(largest + 1);
+    const float* damage = f.has_bond_field(field::bond_damage) ? f.bond(field::bond_damage) : nullptr;
+    with_influence_function(b, [&](const auto& omega) {
+      lps::tangent(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates), f.get(field::current_position),
+                   f.get(field::volume), damage, f.get(kWeightedVolume), f.get(field::horizon), c_.bulk, c_.shear, omega,
+                   tangent_scratch_.data(), tangent_cols_.data(), sink);
+    });
+  }
+
   double density() const override { return density_; }
   double bulk_modulus() const override { return c_.bulk; }
 
@@ -73,6 +89,8 @@ class Elastic : public Material {
   double density_;
   ElasticConstants c_;
   std::vector<double> scratch_;  // per-bond geometry of one neighborhood (see lps_kernels.hpp)
+  std::vector<double> tangent_scratch_;  // one neighborhood's dense tangent rows (lps_tangent.hpp)
+  std::vector<int> tangent_cols_;
 };
 
 }  // namespace

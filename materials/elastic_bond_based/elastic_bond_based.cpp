@@ -1,5 +1,6 @@
 // `Elastic Bond Based`: the PMB bond-based material (Poisson's ratio fixed at 1/4), as Peridigm's.
 #include "materials/elastic_bond_based/pmb_kernels.hpp"
+#include "materials/elastic_bond_based/pmb_tangent.hpp"
 #include "materials/material.hpp"
 #include "materials/material_common.hpp"
 
@@ -29,6 +30,15 @@ class ElasticBondBased : public Material {
     pmb::force(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates), f.get(field::current_position),
                f.get(field::volume), damage, f.get(field::horizon), bulk_, f.get(field::force_density),
                f.has(kEnergy) ? f.get(kEnergy) : nullptr);
+  }
+
+  bool has_tangent() const override { return true; }
+  int tangent_reach() const override { return 1; }
+  void add_tangent(const BlockContext& b, TangentSink& sink) override {
+    FieldStore& f = *b.fields;
+    const float* damage = f.has_bond_field(field::bond_damage) ? f.bond(field::bond_damage) : nullptr;
+    pmb::tangent(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates), f.get(field::current_position),
+                 f.get(field::volume), damage, f.get(field::horizon), bulk_, sink);
   }
 
   double density() const override { return density_; }

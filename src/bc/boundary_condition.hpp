@@ -31,6 +31,9 @@ class BoundaryCondition {
   // Kinematic part of a step from t_old to t_new, before the displacement update: sets the
   // velocity of constrained DOFs so that u + dt v reaches the prescribed value.
   virtual void set_velocity(BCState& s, double t_old, double t_new) {}
+  // Implicit solvers: marks the DOFs this condition prescribes (prescribed[3 i + c] = 1) and sets
+  // du there to the displacement change over [t_old, t_new] by the same rule as set_velocity.
+  virtual void set_displacement_increment(BCState& s, double t_old, double t_new, double* du, char* prescribed) {}
   // Body forces at time t (before accelerations are formed).
   virtual void apply_body_force(BCState& s, double t) {}
 

@@ -18,12 +18,24 @@ class PrescribedDisplacement : public CoordinateCondition {
   void set_velocity(BCState& s, double t_old, double t_new) override {
     const double inv_dt = 1.0 / (t_new - t_old);
     for (int i : points_) {
-      const double* x = s.x + 3 * i;
       const int k = 3 * i + component_;
-      const double now = value(x, t_new), before = value(x, t_old);
-      const double change = now - before;
-      s.v[k] = (change != 0.0 ? change : now - s.u[k]) * inv_dt;
+      s.v[k] = increment(s, i, t_old, t_new) * inv_dt;
     }
+  }
+  void set_displacement_increment(BCState& s, double t_old, double t_new, double* du, char* prescribed) override {
+    for (int i : points_) {
+      const int k = 3 * i + component_;
+      du[k] = increment(s, i, t_old, t_new);
+      prescribed[k] = 1;
+    }
+  }
+
+ private:
+  double increment(const BCState& s, int i, double t_old, double t_new) const {
+    const double* x = s.x + 3 * i;
+    const double now = value(x, t_new), before = value(x, t_old);
+    const double change = now - before;
+    return change != 0.0 ? change : now - s.u[3 * i + component_];
   }
 };
 

@@ -154,6 +154,18 @@ OutputVariable strain_energy() {
   return v;
 }
 
+// Peridigm's counter of nonlinear (Newton) iterations taken so far; 0 under explicit solvers.
+OutputVariable nonlinear_solver_iterations() {
+  OutputVariable v;
+  v.name = "Nonlinear_Solver_Iterations";
+  v.kind = Kind::Global;
+  v.doc = "Newton iterations taken by the implicit solvers so far (0 for explicit solvers)";
+  v.compute = [](const OutputContext& c, double* out) {
+    *out = c.rank == 0 ? static_cast<double>(c.nonlinear_solver_iterations) : 0.0;  // summed over ranks
+  };
+  return v;
+}
+
 }  // namespace
 
 KERF_REGISTER_OUTPUT(field_copy("Displacement", Kind::Nodal, 3, "displacement u (m)"))
@@ -173,5 +185,6 @@ KERF_REGISTER_OUTPUT(number_of_neighbors())
 KERF_REGISTER_OUTPUT(damage())
 KERF_REGISTER_OUTPUT(kinetic_energy())
 KERF_REGISTER_OUTPUT(strain_energy())
+KERF_REGISTER_OUTPUT(nonlinear_solver_iterations())
 
 }  // namespace kerf

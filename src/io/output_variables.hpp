@@ -21,6 +21,7 @@ struct OutputContext {
   const Decomposition* dec = nullptr;
   const long long* ids = nullptr;  // 1-based global ids of local points
   int rank = 0;
+  long long nonlinear_solver_iterations = 0;  // Newton iterations so far (implicit solvers)
 };
 
 struct OutputVariable {

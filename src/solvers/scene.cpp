@@ -55,15 +55,19 @@ void Scene::evaluate_internal_force(double dt) {
     for (const auto& name : summed_fields) halo->sum_into_owners(fields.get(name), fields.spec(name).components);
 }
 
+void Scene::compute_body_force(double t) {
+  if (!has_body_force) return;
+  BCState s = bc_state();
+  std::fill(s.body_force, s.body_force + 3 * static_cast<size_t>(dec.num_owned), 0.0);
+  for (auto& c : conditions) c->apply_body_force(s, t);
+}
+
 void Scene::compute_acceleration(double t) {
   const double* f = fields.get(field::force_density);
   const double* rho = fields.get(field::density);
   double* a = fields.get(field::acceleration);
   BCState s = bc_state();
-  if (has_body_force) {
-    std::fill(s.body_force, s.body_force + 3 * static_cast<size_t>(dec.num_owned), 0.0);
-    for (auto& c : conditions) c->apply_body_force(s, t);
-  }
+  compute_body_force(t);
   for (int i = 0; i < dec.num_owned; ++i)
     for (int d = 0; d < 3; ++d)
       a[3 * i + d] = (f[3 * i + d] + (has_body_force ? s.body_force[3 * i + d] : 0.0)) / rho[i];

@@ -59,6 +59,8 @@ class Scene {
   // updates damage, then computes the internal force density on owned points (the accumulated
   // fields' ghost contributions summed in).
   void evaluate_internal_force(double dt);
+  // The body force density at time t on owned points (when a condition declares one).
+  void compute_body_force(double t);
   // a = (f + b) / rho on owned points, with body forces at time t.
   void compute_acceleration(double t);
   // Number of directed bond evaluations one force evaluation performs on this rank.

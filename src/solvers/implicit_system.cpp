@@ -1,0 +1,261 @@
+#include "solvers/implicit_system.hpp"
+
+#include "core/errors.hpp"
+
+#include <BelosLinearProblem.hpp>
+#include <BelosSolverFactory_Tpetra.hpp>
+#include <BelosTpetraAdapter.hpp>
+#include <Ifpack2_Factory.hpp>
+#include <Teuchos_DefaultMpiComm.hpp>
+#include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_Map.hpp>
+#include <Tpetra_MultiVector.hpp>
+
+#include <algorithm>
+
+namespace kerf {
+
+namespace {
+
+using Map = Tpetra::Map<int, long long>;
+using Graph = Tpetra::CrsGraph<int, long long>;
+using Matrix = Tpetra::CrsMatrix<double, int, long long>;
+using MV = Tpetra::MultiVector<double, int, long long>;
+using OP = Tpetra::Operator<double, int, long long>;
+using RowMatrix = Tpetra::RowMatrix<double, int, long long>;
+
+// Sums V_row * (-d f/d y) into the matrix, leaving out every entry whose row or column is
+// prescribed (those rows and columns become the identity). Rows of ghost points go to their
+// owners when the matrix is fill-completed (Tpetra's nonlocal entries).
+class MatrixSink : public TangentSink {
+ public:
+  MatrixSink(Matrix& a, const long long* point_gid, const double* volume, const double* prescribed)
+      : a_(a), gid_(point_gid), volume_(volume), prescribed_(prescribed) {}
+  void add(int row, int ncols, const int* cols, const double* vals) override {
+    const int width = 3 * ncols;
+    for (int r = 0; r < 3; ++r) {
+      if (prescribed_[3 * row + r] != 0.0) continue;
+      const double scale = -volume_[row];
+      cols_.clear();
+      vals_.clear();
+      for (int c = 0; c < ncols; ++c)
+        for (int k = 0; k < 3; ++k) {
+          if (prescribed_[3 * cols[c] + k] != 0.0) continue;
+          cols_.push_back(3 * gid_[cols[c]] + k);
+          vals_.push_back(scale * vals[r * width + 3 * c + k]);
+        }
+      a_.sumIntoGlobalValues(3 * gid_[row] + r, Teuchos::ArrayView<const long long>(cols_),
+                             Teuchos::ArrayView<const double>(vals_));
+    }
+  }
+
+ private:
+  Matrix& a_;
+  const long long* gid_;
+  const double* volume_;
+  const double* prescribed_;
+  std::vector<long long> cols_;
+  std::vector<double> vals_;
+};
+
+// Point-level sparsity over local points (owned then ghosts): the sorted column points of every
+// local row point. State-based (reach 2): every pair among {i} and its neighbors, for each owned
+// i; bond-based (reach 1): i with each neighbor and itself.
+std::vector<std::vector<int>> point_sparsity(const Scene& s) {
+  const int nl = s.dec.num_local;
+  const int* off = s.dec.bonds.offsets.data();
+  const int* nbr = s.dec.bonds.neighbors.data();
+  std::vector<std::vector<int>> rows(nl);
+  std::vector<int> mark(nl, -1);
+  // Reach of the point each owned point belongs to (its block's material).
+  std::vector<int> reach(s.dec.num_owned, 1);
+  for (const auto& b : s.blocks)
+    for (int i = b.begin; i < b.end; ++i) reach[i] = b.material->tangent_reach();
+  // For each local row point a: the owned i whose neighborhood holds a (including a itself).
+  std::vector<std::vector<int>> holders(nl);
+  for (int i = 0; i < s.dec.num_owned; ++i) {
+    holders[i].push_back(i);
+    for (int b = off[i]; b < off[i + 1]; ++b) holders[nbr[b]].push_back(i);
+  }
+  for (int a = 0; a < nl; ++a) {
+    std::vector<int>& cols = rows[a];
+    auto take = [&](int c) {
+      if (mark[c] != a) mark[c] = a, cols.push_back(c);
+    };
+    take(a);
+    for (int i : holders[a]) {
+      if (reach[i] == 2 || i == a) {
+        take(i);
+        for (int b = off[i]; b < off[i + 1]; ++b) take(nbr[b]);
+      } else {
+        take(i);  // bond-based: a couples with the owner i of the bond only
+      }
+    }
+    std::sort(cols.begin(), cols.end());
+  }
+  return rows;
+}
+
+}  // namespace
+
+struct ImplicitSystem::Impl {
+  LinearSolverOptions options;
+  Teuchos::RCP<const Teuchos::Comm<int>> comm;
+  Teuchos::RCP<const Map> map;
+  Teuchos::RCP<Matrix> matrix;
+  std::vector<long long> point_gid;   // per local point (owned + ghost)
+  std::vector<double> prescribed;     // 3 per local point, ghosts imported
+  int num_owned = 0;
+};
+
+LinearSolveResult solve_with(ImplicitSystem::Impl& m, const std::string& preconditioner, const Teuchos::RCP<MV>& b,
+                             const Teuchos::RCP<MV>& sol) {
+  auto problem = Teuchos::rcp(new Belos::LinearProblem<double, MV, OP>(m.matrix, sol, b));
+  Teuchos::RCP<Ifpack2::Preconditioner<double, int, long long>> prec;
+  if (preconditioner != "None") {
+    Teuchos::ParameterList pp;
+    std::string type = "RILUK";
+    if (preconditioner == "Jacobi") {
+      type = "RELAXATION";
+      pp.set("relaxation: type", "Jacobi");
+    }
+    prec = Ifpack2::Factory::create<RowMatrix>(type, m.matrix);
+    prec->setParameters(pp);
+    prec->initialize();
+    prec->compute();
+    problem->setLeftPrec(prec);
+  }
+  if (!problem->setProblem()) throw RunError("the linear system of the implicit solver could not be set up");
+  auto params = Teuchos::rcp(new Teuchos::ParameterList);
+  const long long rows = static_cast<long long>(m.map->getGlobalNumElements());
+  params->set("Maximum Iterations", m.options.max_iterations > 0 ? m.options.max_iterations
+                                                                  : static_cast<int>(std::min<long long>(rows, 1 << 30)));
+  params->set("Convergence Tolerance", m.options.tolerance);
+  if (m.options.method == "GMRES") params->set("Num Blocks", static_cast<int>(std::min<long long>(rows, 300)));
+  Belos::SolverFactory<double, MV, OP> factory;
+  auto solver = factory.create(m.options.method, params);
+  solver->setProblem(problem);
+  LinearSolveResult result;
+  result.converged = solver->solve() == Belos::Converged;
+  result.iterations = solver->getNumIters();
+  return result;
+}
+
+ImplicitSystem::ImplicitSystem(Scene& s, const LinearSolverOptions& options) : impl_(new Impl) {
+  Impl& m = *impl_;
+  m.options = options;
+  for (const auto& b : s.blocks)
+    if (!b.material->has_tangent())
+      throw NotSupported("Blocks/" + b.name, "(material)", "its material has no tangent for the implicit solvers");
+  m.comm = Teuchos::rcp(new Teuchos::MpiComm<int>(s.comm));
+  m.num_owned = s.dec.num_owned;
+  m.point_gid.assign(s.dec.cloud_index.begin(), s.dec.cloud_index.end());
+  std::vector<long long> dofs(3 * static_cast<size_t>(m.num_owned));
+  for (int i = 0; i < m.num_owned; ++i)
+    for (int d = 0; d < 3; ++d) dofs[3 * i + d] = 3 * m.point_gid[i] + d;
+  const Tpetra::global_size_t invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
+  m.map = Teuchos::rcp(new Map(invalid, Teuchos::ArrayView<const long long>(dofs), 0, m.comm));
+
+  // Rows of ghost points go to their owners: an owned row is allocated for the sum of what every
+  // rank holds for it (an upper bound of their union; the unused room is freed at fillComplete).
+  const auto rows = point_sparsity(s);
+  std::vector<double> count(s.dec.num_local);
+  for (int a = 0; a < s.dec.num_local; ++a) count[a] = static_cast<double>(rows[a].size());
+  if (s.halo) s.halo->sum_into_owners(count.data(), 1);
+  std::vector<size_t> per_row(3 * static_cast<size_t>(m.num_owned));
+  for (int i = 0; i < m.num_owned; ++i)
+    for (int d = 0; d < 3; ++d) per_row[3 * i + d] = 3 * static_cast<size_t>(count[i]);
+  auto graph = Teuchos::rcp(new Graph(m.map, Teuchos::ArrayView<const size_t>(per_row)));
+  std::vector<long long> cols;
+  for (int a = 0; a < s.dec.num_local; ++a) {
+    cols.clear();
+    for (int c : rows[a])
+      for (int k = 0; k < 3; ++k) cols.push_back(3 * m.point_gid[c] + k);
+    for (int d = 0; d < 3; ++d)
+      graph->insertGlobalIndices(3 * m.point_gid[a] + d, Teuchos::ArrayView<const long long>(cols));
+  }
+  graph->fillComplete(m.map, m.map);
+  m.matrix = Teuchos::rcp(new Matrix(graph));
+  m.matrix->fillComplete(m.map, m.map);
+  m.prescribed.assign(3 * static_cast<size_t>(s.dec.num_local), 0.0);
+}
+
+ImplicitSystem::~ImplicitSystem() = default;
+
+void ImplicitSystem::assemble(Scene& s, const char* prescribed) {
+  Impl& m = *impl_;
+  std::fill(m.prescribed.begin(), m.prescribed.end(), 0.0);
+  for (int k = 0; k < 3 * m.num_owned; ++k) m.prescribed[k] = prescribed[k] ? 1.0 : 0.0;
+  if (s.halo) s.halo->import(m.prescribed.data(), 3);
+  // Positions of ghosts (and any halo state of the models) as the last force evaluation left them.
+  m.matrix->resumeFill();
+  m.matrix->setAllToScalar(0.0);
+  MatrixSink sink(*m.matrix, m.point_gid.data(), s.fields.get(field::volume), m.prescribed.data());
+  for (auto& b : s.blocks) b.material->add_tangent(s.context(b), sink);
+  const double one = 1.0;
+  for (int k = 0; k < 3 * m.num_owned; ++k)
+    if (prescribed[k]) {
+      const long long g = 3 * m.point_gid[k / 3] + k % 3;
+      m.matrix->sumIntoGlobalValues(g, Teuchos::ArrayView<const long long>(&g, 1), Teuchos::ArrayView<const double>(&one, 1));
+    }
+  m.matrix->fillComplete(m.map, m.map);
+}
+
+LinearSolveResult ImplicitSystem::solve(const double* rhs, double* x) {
+  Impl& m = *impl_;
+  const size_t n = 3 * static_cast<size_t>(m.num_owned);
+  auto b = Teuchos::rcp(new MV(m.map, 1));
+  auto sol = Teuchos::rcp(new MV(m.map, 1));
+  {
+    auto bv = b->getDataNonConst(0);
+    for (size_t k = 0; k < n; ++k) bv[k] = rhs[k];
+  }
+  sol->putScalar(0.0);
+  LinearSolveResult result;
+  // A breakdown (CG meeting a non-positive curvature, a bad pivot in the factorization) is
+  // retried with the next, more robust preconditioner (ILU(0) of a peridynamic stiffness need
+  // not be positive definite; Jacobi of an SPD matrix is); if every one fails, the solve failed
+  // and the nonlinear solver cuts the load step.
+  std::vector<std::string> chain{m.options.preconditioner};
+  for (const char* p : {"Jacobi", "None"})
+    if (std::find(chain.begin(), chain.end(), p) == chain.end() && chain.back() != "None") chain.push_back(p);
+  std::string notes;
+  for (const auto& p : chain) {
+    sol->putScalar(0.0);
+    try {
+      const int before = result.iterations;
+      result = solve_with(m, p, b, sol);
+      result.iterations += before;
+    } catch (const std::exception& e) {
+      result.converged = false;
+      result.message = e.what();
+    }
+    if (result.converged) {
+      m.options.preconditioner = p;  // later solves of this run start from the one that worked
+      break;
+    }
+    notes += (notes.empty() ? "" : "; ") + p + ": " + (result.message.empty() ? "not converged" : result.message);
+  }
+  if (!result.converged) result.message = notes;
+  auto sv = sol->getData(0);
+  for (size_t k = 0; k < n; ++k) x[k] = sv[k];
+  return result;
+}
+
+long long ImplicitSystem::global_rows() const { return static_cast<long long>(impl_->map->getGlobalNumElements()); }
+long long ImplicitSystem::global_nonzeros() const { return static_cast<long long>(impl_->matrix->getGlobalNumEntries()); }
+
+void ImplicitSystem::apply(const double* x, double* y) const {
+  const Impl& m = *impl_;
+  const size_t n = 3 * static_cast<size_t>(m.num_owned);
+  MV xv(m.map, 1), yv(m.map, 1);
+  {
+    auto d = xv.getDataNonConst(0);
+    for (size_t k = 0; k < n; ++k) d[k] = x[k];
+  }
+  m.matrix->apply(xv, yv);
+  auto d = yv.getData(0);
+  for (size_t k = 0; k < n; ++k) y[k] = d[k];
+}
+
+}  // namespace kerf

@@ -1,0 +1,51 @@
+#pragma once
+// The linearized system of the implicit solvers: the stiffness matrix K = -d(V f)/du (a Tpetra
+// CrsMatrix over the owned DOFs, the peridynamic sparsity) assembled from the materials' analytic
+// tangents, with prescribed DOFs' rows and columns replaced by the identity, and its solution by a
+// Belos Krylov method with an Ifpack2 preconditioner. Trilinos stays inside implicit_system.cpp.
+#include "solvers/scene.hpp"
+
+#include <memory>
+#include <string>
+
+namespace kerf {
+
+struct LinearSolverOptions {
+  std::string method = "CG";             // Belos: "CG" (K is symmetric positive definite) or "GMRES"
+  std::string preconditioner = "RILUK";  // Ifpack2: "RILUK" (ILU(0)), "Jacobi" or "None"
+  int max_iterations = 0;                // 0: the number of rows
+  double tolerance = 1e-8;               // relative residual of the linear solve
+};
+
+struct LinearSolveResult {
+  bool converged = false;
+  int iterations = 0;
+  std::string message;  // why the solver stopped, when it threw
+};
+
+class ImplicitSystem {
+ public:
+  // Builds the maps and the sparsity of the scene's bonds (every material must have a tangent).
+  ImplicitSystem(Scene& scene, const LinearSolverOptions& options);
+  ~ImplicitSystem();
+  ImplicitSystem(const ImplicitSystem&) = delete;
+  ImplicitSystem& operator=(const ImplicitSystem&) = delete;
+
+  // K at the scene's current positions (damage as last evaluated). `prescribed`: 3 flags per owned
+  // point.
+  void assemble(Scene& scene, const char* prescribed);
+  // Solves K x = rhs (owned DOFs, field layout); x starts from zero.
+  LinearSolveResult solve(const double* rhs, double* x);
+
+  long long global_rows() const;
+  long long global_nonzeros() const;
+  // y = K x (owned DOFs): for tests.
+  void apply(const double* x, double* y) const;
+
+  struct Impl;  // in implicit_system.cpp
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace kerf

@@ -1,0 +1,363 @@
+// `QuasiStatic`: Peridigm's load-stepping Newton solver for static equilibrium, f_int + b = 0.
+// Per load step t_prev -> t: prescribed DOFs take their increment, the free DOFs start from the
+// previous step's rate (Peridigm's predictor), then Newton iterations on the residual
+// r = V (f + b) (prescribed DOFs zeroed; Peridigm's computeQuasiStaticResidual) with the analytic
+// stiffness K = -dr/du (implicit_system.hpp) and a backtracking line search, until Peridigm's
+// measure |r|_2 + 20 |r|_inf is within the tolerance. A step that does not converge is halved and
+// retried a bounded number of times; then the run stops (RunError) with the residual history,
+// the outputs holding the last converged step.
+#include "core/errors.hpp"
+#include "core/interrupt.hpp"
+#include "solvers/implicit_system.hpp"
+#include "solvers/solver.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iterator>
+#include <sstream>
+
+namespace kerf {
+
+namespace {
+
+std::string fmt(double v) {
+  std::ostringstream os;
+  os.precision(6);
+  os << v;
+  return os.str();
+}
+
+std::string first_line(const std::string& text) {
+  const size_t end = text.find_first_not_of("\n\r ") == std::string::npos ? 0 : text.find_first_not_of("\n\r ");
+  std::string t = text.substr(end);
+  return t.substr(0, std::min(t.find('\n'), static_cast<size_t>(200)));
+}
+
+// Peridigm's "Adaptive Load-Stepping" list: how often a load step may be halved.
+ComponentSpec adaptive_spec() {
+  return ComponentSpec("Adaptive Load-Stepping", "halving of load steps that do not converge")
+      .required_int("Maximum load step reductions in one step", "halvings allowed within one load step")
+      .required_int("Maximum total load step reductions", "halvings allowed over the whole solver list")
+      .optional_bool("Reduce all remaining load steps", false, "after a halving, the remaining steps use the reduced increment")
+      .optional_bool("Adaptive output frequency", false, "not supported when true")
+      .sublist("Switch to Verlet", "not supported");
+}
+
+class QuasiStatic : public Solver {
+ public:
+  static ComponentSpec spec() {
+    return ComponentSpec("QuasiStatic", "load-stepping Newton solver for static equilibrium (Peridigm's QuasiStatic)")
+        .optional_int("Number of Load Steps", 0, "equal load steps from Initial to Final Time (or give Time Steps)")
+        .optional_string("Time Steps", "", "the times of the load steps, space-separated, starting at Initial Time")
+        .optional_double("Absolute Tolerance", 0.0, "N",
+                         "convergence when |r|_2 + 20 |r|_inf <= this (r = V (f + b) on free DOFs); 0: use Relative Tolerance",
+                         0.0)
+        .optional_double("Relative Tolerance", 1e-6, "",
+                         "without Absolute Tolerance: the tolerance is this times the norm of the reactions", 0.0, true)
+        .optional_int("Maximum Solver Iterations", 10, "Newton iterations per load step attempt", 1)
+        .optional_string("Belos Linear Solver", "BlockCG", "Krylov method (Belos): BlockCG or BlockGMRES",
+                         {"BlockCG", "BlockGMRES"})
+        .optional_int("Belos Maximum Iterations", 0, "linear iterations per solve; 0: the number of unknowns")
+        .optional_double("Belos Relative Tolerance", 1e-8, "",
+                         "relative residual of each linear solve (Peridigm's default is 1e-4)", 0.0, true)
+        .optional_bool("Belos Print Status", false, "accepted for Peridigm decks (Kerf logs linear iterations per load step)")
+        .optional_string("Kerf Preconditioner", "RILUK", "Ifpack2 preconditioner of the linear solves: RILUK (ILU(0)), Jacobi or None",
+                         {"RILUK", "Jacobi", "None"})
+        .optional_double("Damped Newton Diagonal Scale Factor", 1.0001, "", "accepted at its default only (Kerf halves the load step instead of damping)")
+        .optional_double("Damped Newton Diagonal Shift Factor", 0.00001, "", "accepted at its default only (as above)")
+        .optional_bool("Verbose", false, "log every Newton iteration's residual")
+        .sublist("Adaptive Load-Stepping", "Peridigm's halving limits; without it Kerf halves a step up to 4 times (1000 in all)");
+  }
+
+  QuasiStatic(const Teuchos::ParameterList& p, const std::string& path) : path_(path) {
+    load_steps_ = get_int(p, "Number of Load Steps", path);
+    const std::string times = get_string(p, "Time Steps", path);
+    if ((load_steps_ > 0) == !times.empty())
+      throw DeckError(path, "give exactly one of 'Number of Load Steps' and 'Time Steps'");
+    if (!times.empty()) {
+      std::istringstream is(times);
+      std::string w;
+      while (is >> w) {
+        try {
+          size_t used = 0;
+          time_list_.push_back(std::stod(w, &used));
+          if (used != w.size()) throw std::invalid_argument(w);
+        } catch (const std::exception&) {
+          throw DeckError(join_path(path, "Time Steps"), "'" + w + "' is not a number");
+        }
+      }
+      if (time_list_.size() < 2) throw DeckError(join_path(path, "Time Steps"), "needs at least two times");
+      for (size_t k = 1; k < time_list_.size(); ++k)
+        if (!(time_list_[k] > time_list_[k - 1]))
+          throw DeckError(join_path(path, "Time Steps"), "times must increase");
+    }
+    absolute_ = get_double(p, "Absolute Tolerance", path);
+    relative_ = get_double(p, "Relative Tolerance", path);
+    max_iterations_ = get_int(p, "Maximum Solver Iterations", path);
+    linear_.method = get_string(p, "Belos Linear Solver", path) == "BlockGMRES" ? "GMRES" : "CG";
+    linear_.max_iterations = get_int(p, "Belos Maximum Iterations", path);
+    linear_.tolerance = get_double(p, "Belos Relative Tolerance", path);
+    linear_.preconditioner = get_string(p, "Kerf Preconditioner", path);
+    verbose_ = get_bool(p, "Verbose", path);
+    if (get_double(p, "Damped Newton Diagonal Scale Factor", path) != 1.0001)
+      throw NotSupported(join_path(path, "Damped Newton Diagonal Scale Factor"),
+                         format_number(get_double(p, "Damped Newton Diagonal Scale Factor", path)));
+    if (get_double(p, "Damped Newton Diagonal Shift Factor", path) != 0.00001)
+      throw NotSupported(join_path(path, "Damped Newton Diagonal Shift Factor"),
+                         format_number(get_double(p, "Damped Newton Diagonal Shift Factor", path)));
+    if (p.isSublist("Adaptive Load-Stepping")) {
+      const std::string apath = join_path(path, "Adaptive Load-Stepping");
+      Teuchos::ParameterList a = p.sublist("Adaptive Load-Stepping");
+      adaptive_spec().check(a, apath);
+      max_cuts_per_step_ = get_int(a, "Maximum load step reductions in one step", apath);
+      max_cuts_total_ = get_int(a, "Maximum total load step reductions", apath);
+      if (max_cuts_total_ < max_cuts_per_step_)
+        throw DeckError(join_path(apath, "Maximum total load step reductions"),
+                        "must not be smaller than 'Maximum load step reductions in one step'");
+      reduce_remaining_ = get_bool(a, "Reduce all remaining load steps", apath);
+      if (get_bool(a, "Adaptive output frequency", apath))
+        throw NotSupported(join_path(apath, "Adaptive output frequency"), "true");
+      if (a.isSublist("Switch to Verlet")) throw NotSupported(join_path(apath, "Switch to Verlet"), "(list)");
+    }
+  }
+
+  void run(Scene& s, RunControl& rc) override {
+    const int n3 = 3 * s.dec.num_owned;
+    std::vector<double> times = step_times(rc);
+    if (std::abs(times.front() - rc.initial_time) > 1e-12 * std::max(1.0, std::abs(rc.initial_time)))
+      throw DeckError(join_path(path_, "Time Steps"), "must start at the solver list's Initial Time " +
+                                                          format_number(rc.initial_time));
+    double* u = s.fields.get(field::displacement);
+    double* v = s.fields.get(field::velocity);
+    double* y = s.fields.get(field::current_position);
+    const double* x = s.fields.get(field::coordinates);
+    BCState bc = s.bc_state();
+    const auto setup_start = std::chrono::steady_clock::now();
+    ImplicitSystem system(s, linear_);
+    const bool log = s.rank == 0 && !rc.quiet;
+    if (log)
+      std::fprintf(stderr, "QuasiStatic: %zu load steps, stiffness matrix %lld rows, %lld nonzeros (%.3f s)\n",
+                   times.size() - 1, system.global_rows(), system.global_nonzeros(),
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_start).count());
+
+    // Peridigm starts quasi-statics at rest.
+    std::fill(v, v + n3, 0.0);
+    if (rc.first_solver) {
+      for (auto& c : s.conditions) c->apply_initial(bc, times.front());
+      std::fill(v, v + n3, 0.0);
+      s.set_current_position();
+      timed_force(s, rc);
+      s.compute_acceleration(times.front());
+      rc.write_outputs(rc.first_step, times.front());
+    }
+
+    std::vector<double> du(n3), dir(n3), r(n3), rate(n3, 0.0), trial(n3);
+    std::vector<char> prescribed(n3);
+    std::vector<float> saved_damage;
+    const bool has_damage_field = s.fields.has_bond_field(field::bond_damage);
+    int cuts_total = 0, cuts_this_step = 0, converged_steps = 0;
+    long long linear_total = 0;
+    std::string history;  // residual histories of the attempts of the current load step
+    double t_prev = times.front();
+    for (size_t k = 1; k < times.size(); ++k) {
+      const double t = times[k], dt = t - t_prev;
+      if (has_damage_field) {
+        const float* d = s.fields.bond(field::bond_damage);
+        saved_damage.assign(d, d + s.local_bonds());
+      }
+      // Prescribed increments; the free DOFs start from the last step's rate.
+      std::fill(du.begin(), du.end(), 0.0);
+      std::fill(prescribed.begin(), prescribed.end(), 0);
+      for (auto& c : s.conditions) c->set_displacement_increment(bc, t_prev, t, du.data(), prescribed.data());
+      double measure = residual(s, rc, t, du, prescribed, r);
+      const double tolerance = step_tolerance(s, prescribed);
+      if (converged_steps > 0) {
+        trial = du;
+        for (int q = 0; q < n3; ++q)
+          if (!prescribed[q]) trial[q] += rate[q] * dt;
+        const double predicted = residual(s, rc, t, trial, prescribed, r);
+        if (predicted < measure) measure = predicted, du.swap(trial);
+        else measure = residual(s, rc, t, du, prescribed, r);
+      }
+      std::ostringstream attempt;
+      attempt << "[" << fmt(t_prev) << " -> " << fmt(t) << "] " << fmt(measure);
+      int iterations = 0, linear = 0;
+      bool failed = false;
+      std::string why;
+      while (measure > tolerance && iterations < max_iterations_) {
+        system.assemble(s, prescribed.data());
+        const LinearSolveResult lin = system.solve(r.data(), dir.data());
+        linear += lin.iterations;
+        ++iterations;
+        if (!lin.converged) {
+          failed = true;
+          why = "the linear solve did not converge in " + std::to_string(lin.iterations) + " iterations" +
+                (lin.message.empty() ? "" : ": " + first_line(lin.message));
+          break;
+        }
+        for (int q = 0; q < n3; ++q)
+          if (prescribed[q]) dir[q] = 0.0;
+        measure = line_search(s, rc, t, du, dir, prescribed, r, measure, trial);
+        attempt << ", " << fmt(measure);
+        if (verbose_ && log) std::fprintf(stderr, "  iteration %d: residual %s\n", iterations, fmt(measure).c_str());
+      }
+      rc.output_context.nonlinear_solver_iterations += iterations;
+      linear_total += linear;
+      if (failed || !(measure <= tolerance)) {
+        if (why.empty()) why = "not converged in " + std::to_string(iterations) + " Newton iterations";
+        history += (history.empty() ? "" : "; ") + attempt.str() + " (" + why + ")";
+        // Back to the last converged state.
+        if (has_damage_field) std::copy(saved_damage.begin(), saved_damage.end(), s.fields.bond(field::bond_damage));
+        ++cuts_this_step, ++cuts_total;
+        if (cuts_this_step > max_cuts_per_step_ || cuts_total > max_cuts_total_) {
+          s.set_current_position();
+          throw RunError("QuasiStatic (" + path_ + "): load step to time " + fmt(t) + " did not converge (tolerance " +
+                         fmt(tolerance) + ") after " + std::to_string(cuts_this_step - 1) +
+                         " halvings; residual (|r|_2 + 20 |r|_inf) per Newton iteration of each attempt: " + history +
+                         ". The outputs hold the last converged load step (time " + fmt(t_prev) +
+                         "). Try more load steps, a larger 'Maximum Solver Iterations' or 'Absolute Tolerance'.");
+        }
+        if (log)
+          std::fprintf(stderr, "QuasiStatic: load step to t = %s not converged (%s); halving it\n", fmt(t).c_str(), why.c_str());
+        times.insert(times.begin() + static_cast<long>(k), t_prev + 0.5 * dt);
+        --k;
+        continue;
+      }
+      // Converged: the increment becomes the displacement and the rate the velocity (Peridigm).
+      for (int q = 0; q < n3; ++q) {
+        u[q] += du[q];
+        v[q] = du[q] / dt;
+        rate[q] = v[q];
+      }
+      for (int q = 0; q < n3; ++q) y[q] = x[q] + u[q];
+      s.compute_acceleration(t);
+      s.fields.advance_state();
+      ++converged_steps;
+      const int global_step = rc.first_step + converged_steps;
+      rc.write_outputs(global_step, t);
+      if (log)
+        std::fprintf(stderr, "QuasiStatic: load step %d, t = %s: %d Newton iterations, %d linear iterations, residual %s (tolerance %s)\n",
+                     global_step, fmt(t).c_str(), iterations, linear, fmt(measure).c_str(), fmt(tolerance).c_str());
+      if (reduce_remaining_ && cuts_this_step > 0) {
+        const double final_time = times.back();
+        times.erase(times.begin() + static_cast<long>(k) + 1, times.end());
+        for (int q = 1; t + q * dt < final_time - 1e-12 * dt; ++q) times.push_back(t + q * dt);
+        times.push_back(final_time);
+      }
+      cuts_this_step = 0;
+      history.clear();
+      t_prev = t;
+      int mine = interrupt_requested(), any = 0;
+      MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, s.comm);
+      if (any) {
+        rc.write_outputs(global_step, t, true);
+        throw Interrupted("interrupted after load step " + std::to_string(converged_steps) + " (time " + fmt(t) +
+                          " s); every output holds the state up to that step");
+      }
+    }
+    rc.steps_taken += converged_steps;
+    rc.first_step += converged_steps;
+    if (log)
+      std::fprintf(stderr, "QuasiStatic: %d load steps, %lld Newton iterations, %lld linear iterations\n", converged_steps,
+                   rc.output_context.nonlinear_solver_iterations, linear_total);
+  }
+
+ private:
+  std::vector<double> step_times(const RunControl& rc) const {
+    if (!time_list_.empty()) return time_list_;
+    std::vector<double> t{rc.initial_time};
+    // Peridigm: t_k = t0 + k (t_final - t0) / N.
+    for (int k = 1; k <= load_steps_; ++k) t.push_back(rc.initial_time + k * (rc.final_time - rc.initial_time) / load_steps_);
+    return t;
+  }
+
+  static void timed_force(Scene& s, RunControl& rc) {
+    const auto start = std::chrono::steady_clock::now();
+    s.evaluate_internal_force(0.0);
+    rc.force_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+
+  // r = V (f + b) at y = x + u + du, zero on prescribed DOFs; returns Peridigm's measure
+  // |r|_2 + 20 |r|_inf (infinite when not finite).
+  static double residual(Scene& s, RunControl& rc, double t, const std::vector<double>& du,
+                         const std::vector<char>& prescribed, std::vector<double>& r) {
+    const int n3 = 3 * s.dec.num_owned;
+    const double* x = s.fields.get(field::coordinates);
+    const double* u = s.fields.get(field::displacement);
+    double* y = s.fields.get(field::current_position);
+    for (int q = 0; q < n3; ++q) y[q] = x[q] + u[q] + du[q];
+    timed_force(s, rc);
+    s.compute_body_force(t);
+    const double* f = s.fields.get(field::force_density);
+    const double* b = s.has_body_force ? s.fields.get(field::body_force) : nullptr;
+    const double* vol = s.fields.get(field::volume);
+    double sums[2] = {0.0, 0.0};  // sum of squares; max |r| (as a negative sum for one reduction)
+    double local_max = 0.0;
+    for (int q = 0; q < n3; ++q) {
+      r[q] = prescribed[q] ? 0.0 : vol[q / 3] * (f[q] + (b ? b[q] : 0.0));
+      sums[0] += r[q] * r[q];
+      local_max = std::max(local_max, std::abs(r[q]));
+      if (!std::isfinite(r[q])) local_max = INFINITY;
+    }
+    double total = 0.0, global_max = 0.0;
+    MPI_Allreduce(&sums[0], &total, 1, MPI_DOUBLE, MPI_SUM, s.comm);
+    MPI_Allreduce(&local_max, &global_max, 1, MPI_DOUBLE, MPI_MAX, s.comm);
+    const double m = std::sqrt(total) + 20.0 * global_max;
+    return std::isfinite(m) ? m : INFINITY;
+  }
+
+  // Peridigm: the absolute tolerance, or the relative one times |V f| over the prescribed DOFs
+  // (the reactions) at the start of the step. Kerf: with no reactions (loads only), relative to
+  // |V b| instead, so that a pure body-force problem can converge.
+  double step_tolerance(Scene& s, const std::vector<char>& prescribed) const {
+    if (absolute_ > 0.0) return absolute_;
+    const double* f = s.fields.get(field::force_density);
+    const double* b = s.has_body_force ? s.fields.get(field::body_force) : nullptr;
+    const double* vol = s.fields.get(field::volume);
+    double mine[2] = {0.0, 0.0}, all[2] = {0.0, 0.0};
+    for (int q = 0; q < 3 * s.dec.num_owned; ++q) {
+      const double vf = vol[q / 3] * f[q], vb = b ? vol[q / 3] * b[q] : 0.0;
+      if (prescribed[q]) mine[0] += vf * vf;
+      mine[1] += vb * vb;
+    }
+    MPI_Allreduce(mine, all, 2, MPI_DOUBLE, MPI_SUM, s.comm);
+    return relative_ * std::sqrt(all[0] > 0.0 ? all[0] : all[1]);
+  }
+
+  // Backtracking on the Newton direction: the first of alpha = 1, 1/2, ..., 1/128 that lowers the
+  // measure; when none does, the best tried. Leaves du, the fields and r at the chosen step.
+  static double line_search(Scene& s, RunControl& rc, double t, std::vector<double>& du, const std::vector<double>& dir,
+                            const std::vector<char>& prescribed, std::vector<double>& r, double current,
+                            std::vector<double>& trial) {
+    const size_t n = du.size();
+    double best = INFINITY, best_alpha = 1.0, alpha = 1.0, m = INFINITY;
+    for (int k = 0; k < 8; ++k, alpha *= 0.5) {
+      for (size_t q = 0; q < n; ++q) trial[q] = du[q] + alpha * dir[q];
+      m = residual(s, rc, t, trial, prescribed, r);
+      if (m < best) best = m, best_alpha = alpha;
+      if (m < current) break;
+    }
+    if (alpha != best_alpha || !(m < current)) {
+      for (size_t q = 0; q < n; ++q) trial[q] = du[q] + best_alpha * dir[q];
+      m = residual(s, rc, t, trial, prescribed, r);
+    }
+    du.swap(trial);
+    return m;
+  }
+
+  std::string path_;
+  int load_steps_ = 0;
+  std::vector<double> time_list_;
+  double absolute_ = 0, relative_ = 1e-6;
+  int max_iterations_ = 10;
+  LinearSolverOptions linear_;
+  bool verbose_ = false, reduce_remaining_ = false;
+  int max_cuts_per_step_ = 4, max_cuts_total_ = 1000;
+};
+
+}  // namespace
+
+KERF_REGISTER(Solver, "QuasiStatic", QuasiStatic)
+
+}  // namespace kerf
