@@ -214,7 +214,7 @@ class QuasiStatic : public Solver {
           s.set_current_position();
           throw RunError("QuasiStatic (" + path_ + "): load step to time " + fmt(t) + " did not converge (tolerance " +
                          fmt(tolerance) + ") after " + std::to_string(cuts_this_step - 1) +
-                         " halvings; residual (|r|_2 + 20 |r|_inf) per Newton iteration of each attempt: " + history +
+                         " halvings of this step (" + std::to_string(cuts_total - 1) + " in all); residual (|r|_2 + 20 |r|_inf) per Newton iteration of each attempt: " + history +
                          ". The outputs hold the last converged load step (time " + fmt(t_prev) +
                          "). Try more load steps, a larger 'Maximum Solver Iterations' or 'Absolute Tolerance'.");
         }

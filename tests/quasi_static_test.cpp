@@ -1,0 +1,155 @@
+// End to end: the QuasiStatic solver's load steps, its Nonlinear_Solver_Iterations output, and a
+// run that cannot converge: it halves the failing step as often as allowed, then stops with exit
+// code 3, the residual history in the message, and the outputs holding the last converged step.
+#include "test_support.hpp"
+
+#include <exodusII.h>
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+using kerf_test::replace_once;
+using kerf_test::run_kerf;
+using kerf_test::TempDir;
+
+namespace {
+
+// A 4 x 2 x 2 steel bar (ids x fastest: the x = min face is 1 5 9 13, the x = max face 4 8 12 16),
+// clamped at one end; the other end is pulled by 1 mm from t = 1.5 on (nothing moves before).
+// Three load steps at 0, 1, 2.
+const char* kDeck = R"(<ParameterList>
+  <ParameterList name="Discretization">
+    <Parameter name="Type" type="string" value="PdQuickGrid"/>
+    <ParameterList name="TensorProduct3DMeshGenerator">
+      <Parameter name="Type" type="string" value="PdQuickGrid"/>
+      <Parameter name="X Origin" type="double" value="0.0"/>
+      <Parameter name="Y Origin" type="double" value="0.0"/>
+      <Parameter name="Z Origin" type="double" value="0.0"/>
+      <Parameter name="X Length" type="double" value="0.04"/>
+      <Parameter name="Y Length" type="double" value="0.02"/>
+      <Parameter name="Z Length" type="double" value="0.02"/>
+      <Parameter name="Number Points X" type="int" value="4"/>
+      <Parameter name="Number Points Y" type="int" value="2"/>
+      <Parameter name="Number Points Z" type="int" value="2"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Materials">
+    <ParameterList name="steel">
+      <Parameter name="Material Model" type="string" value="Elastic"/>
+      <Parameter name="Density" type="double" value="7800.0"/>
+      <Parameter name="Bulk Modulus" type="double" value="130.0e9"/>
+      <Parameter name="Shear Modulus" type="double" value="78.0e9"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Blocks">
+    <ParameterList name="all">
+      <Parameter name="Block Names" type="string" value="block_1"/>
+      <Parameter name="Material" type="string" value="steel"/>
+      <Parameter name="Horizon" type="double" value="0.0151"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Boundary Conditions">
+    <Parameter name="Left Node Set" type="string" value="1 5 9 13"/>
+    <Parameter name="Right Node Set" type="string" value="4 8 12 16"/>
+    <ParameterList name="Clamp x">
+      <Parameter name="Type" type="string" value="Prescribed Displacement"/>
+      <Parameter name="Node Set" type="string" value="Left Node Set"/>
+      <Parameter name="Coordinate" type="string" value="x"/>
+      <Parameter name="Value" type="string" value="0.0"/>
+    </ParameterList>
+    <ParameterList name="Clamp y">
+      <Parameter name="Type" type="string" value="Prescribed Displacement"/>
+      <Parameter name="Node Set" type="string" value="Left Node Set"/>
+      <Parameter name="Coordinate" type="string" value="y"/>
+      <Parameter name="Value" type="string" value="0.0"/>
+    </ParameterList>
+    <ParameterList name="Clamp z">
+      <Parameter name="Type" type="string" value="Prescribed Displacement"/>
+      <Parameter name="Node Set" type="string" value="Left Node Set"/>
+      <Parameter name="Coordinate" type="string" value="z"/>
+      <Parameter name="Value" type="string" value="0.0"/>
+    </ParameterList>
+    <ParameterList name="Pull">
+      <Parameter name="Type" type="string" value="Prescribed Displacement"/>
+      <Parameter name="Node Set" type="string" value="Right Node Set"/>
+      <Parameter name="Coordinate" type="string" value="x"/>
+      <Parameter name="Value" type="string" value="if(t&lt;1.5){value=0.0;} else{value=0.001;}"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Solver">
+    <Parameter name="Initial Time" type="double" value="0.0"/>
+    <Parameter name="Final Time" type="double" value="2.0"/>
+    <ParameterList name="QuasiStatic">
+      <Parameter name="Time Steps" type="string" value="0 1 2"/>
+      <Parameter name="Absolute Tolerance" type="double" value="TOLERANCE"/>
+      <Parameter name="Maximum Solver Iterations" type="int" value="3"/>
+      <ParameterList name="Adaptive Load-Stepping">
+        <Parameter name="Maximum load step reductions in one step" type="int" value="2"/>
+        <Parameter name="Maximum total load step reductions" type="int" value="2"/>
+      </ParameterList>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Output">
+    <Parameter name="Output Filename" type="string" value="bar"/>
+    <ParameterList name="Output Variables">
+      <Parameter name="Displacement" type="bool" value="true"/>
+      <Parameter name="Nonlinear_Solver_Iterations" type="bool" value="true"/>
+    </ParameterList>
+  </ParameterList>
+</ParameterList>
+)";
+
+struct Records {
+  std::vector<double> times, iterations;  // per record: time, Nonlinear_Solver_Iterations
+};
+
+Records read_records(const std::string& file) {
+  int cpu = 8, io = 0;
+  float version = 0;
+  Records r;
+  const int exo = ex_open(file.c_str(), EX_READ, &cpu, &io, &version);
+  if (exo < 0) return r;
+  const int n = static_cast<int>(ex_inquire_int(exo, EX_INQ_TIME));
+  r.times.resize(n);
+  if (n > 0) ex_get_all_times(exo, r.times.data());
+  int globals = 0;
+  ex_get_variable_param(exo, EX_GLOBAL, &globals);
+  std::vector<double> values(globals);
+  for (int k = 1; k <= n && globals > 0; ++k) {
+    ex_get_var(exo, k, EX_GLOBAL, 1, 1, globals, values.data());
+    r.iterations.push_back(values[0]);
+  }
+  ex_close(exo);
+  return r;
+}
+
+TEST(QuasiStatic, ConvergesAndCountsNewtonIterations) {
+  TempDir dir;
+  kerf_test::write_file(dir.file("bar.xml"), replace_once(kDeck, "TOLERANCE", "1.0e-3"));
+  const auto r = run_kerf({"bar.xml"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("QuasiStatic: load step 2, t = 2:"), std::string::npos) << r.err;
+  const Records rec = read_records(dir.file("bar.e"));
+  ASSERT_EQ(rec.times, (std::vector<double>{0.0, 1.0, 2.0}));
+  ASSERT_EQ(rec.iterations.size(), 3u);
+  EXPECT_EQ(rec.iterations[1], 0.0);  // nothing moves up to t = 1: the residual is exactly zero
+  EXPECT_GT(rec.iterations[2], 0.0);
+}
+
+TEST(QuasiStatic, AStepThatCannotConvergeStopsWithTheLastConvergedStepKept) {
+  TempDir dir;
+  // No residual of a loaded step reaches 1e-30 N: the step 1 -> 2 fails and is halved twice (to
+  // 1.5, where the load is already on, then to 1.25, where it is not, which converges); the step
+  // 1.25 -> 1.5 fails too, a third halving exceeds the total of 2, and the run stops.
+  kerf_test::write_file(dir.file("bar.xml"), replace_once(kDeck, "TOLERANCE", "1.0e-30"));
+  const auto r = run_kerf({"bar.xml"}, dir.path());
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("did not converge"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("residual (|r|_2 + 20 |r|_inf) per Newton iteration"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("The outputs hold the last converged load step (time 1.25)"), std::string::npos) << r.err;
+  const Records rec = read_records(dir.file("bar.e"));
+  EXPECT_EQ(rec.times, (std::vector<double>{0.0, 1.0, 1.25}));
+}
+
+}  // namespace
