@@ -25,36 +25,48 @@ using OP = Tpetra::Operator<double, int, long long>;
 using RowMatrix = Tpetra::RowMatrix<double, int, long long>;
 
 // Sums V_row * (-d f/d y) into the matrix, leaving out every entry whose row or column is
-// prescribed (those rows and columns become the identity). Rows of ghost points go to their
-// owners when the matrix is fill-completed (Tpetra's nonlocal entries).
+// prescribed (those rows and columns become the identity). Owned rows are summed by local
+// indices (`col_lid`: the column-map index of each local DOF); rows of ghost points by global
+// ids, which Tpetra sends to their owners when the matrix is fill-completed.
 class MatrixSink : public TangentSink {
  public:
-  MatrixSink(Matrix& a, const long long* point_gid, const double* volume, const double* prescribed)
-      : a_(a), gid_(point_gid), volume_(volume), prescribed_(prescribed) {}
+  MatrixSink(Matrix& a, const long long* point_gid, const int* col_lid, int num_owned, const double* volume,
+             const double* prescribed)
+      : a_(a), gid_(point_gid), col_lid_(col_lid), num_owned_(num_owned), volume_(volume), prescribed_(prescribed) {}
   void add(int row, int ncols, const int* cols, const double* vals) override {
     const int width = 3 * ncols;
+    const bool owned = row < num_owned_;
     for (int r = 0; r < 3; ++r) {
       if (prescribed_[3 * row + r] != 0.0) continue;
       const double scale = -volume_[row];
-      cols_.clear();
+      lids_.clear();
+      gids_.clear();
       vals_.clear();
       for (int c = 0; c < ncols; ++c)
         for (int k = 0; k < 3; ++k) {
-          if (prescribed_[3 * cols[c] + k] != 0.0) continue;
-          cols_.push_back(3 * gid_[cols[c]] + k);
+          const int q = 3 * cols[c] + k;
+          if (prescribed_[q] != 0.0) continue;
+          if (owned) lids_.push_back(col_lid_[q]);
+          else gids_.push_back(3 * gid_[cols[c]] + k);
           vals_.push_back(scale * vals[r * width + 3 * c + k]);
         }
-      a_.sumIntoGlobalValues(3 * gid_[row] + r, Teuchos::ArrayView<const long long>(cols_),
-                             Teuchos::ArrayView<const double>(vals_));
+      if (owned)
+        a_.sumIntoLocalValues(3 * row + r, Teuchos::ArrayView<const int>(lids_), Teuchos::ArrayView<const double>(vals_));
+      else
+        a_.sumIntoGlobalValues(3 * gid_[row] + r, Teuchos::ArrayView<const long long>(gids_),
+                               Teuchos::ArrayView<const double>(vals_));
     }
   }
 
  private:
   Matrix& a_;
   const long long* gid_;
+  const int* col_lid_;
+  int num_owned_;
   const double* volume_;
   const double* prescribed_;
-  std::vector<long long> cols_;
+  std::vector<int> lids_;
+  std::vector<long long> gids_;
   std::vector<double> vals_;
 };
 
@@ -105,6 +117,7 @@ struct ImplicitSystem::Impl {
   Teuchos::RCP<Matrix> matrix;
   std::vector<long long> point_gid;   // per local point (owned + ghost)
   std::vector<double> prescribed;     // 3 per local point, ghosts imported
+  std::vector<int> col_lid;           // 3 per local point: its DOFs' column-map indices
   int num_owned = 0;
 };
 
@@ -178,6 +191,10 @@ ImplicitSystem::ImplicitSystem(Scene& s, const LinearSolverOptions& options) : i
   m.matrix = Teuchos::rcp(new Matrix(graph));
   m.matrix->fillComplete(m.map, m.map);
   m.prescribed.assign(3 * static_cast<size_t>(s.dec.num_local), 0.0);
+  const auto col_map = m.matrix->getColMap();
+  m.col_lid.resize(3 * static_cast<size_t>(s.dec.num_local));
+  for (int a = 0; a < s.dec.num_local; ++a)
+    for (int d = 0; d < 3; ++d) m.col_lid[3 * a + d] = col_map->getLocalElement(3 * m.point_gid[a] + d);
 }
 
 ImplicitSystem::~ImplicitSystem() = default;
@@ -190,7 +207,8 @@ void ImplicitSystem::assemble(Scene& s, const char* prescribed) {
   // Positions of ghosts (and any halo state of the models) as the last force evaluation left them.
   m.matrix->resumeFill();
   m.matrix->setAllToScalar(0.0);
-  MatrixSink sink(*m.matrix, m.point_gid.data(), s.fields.get(field::volume), m.prescribed.data());
+  MatrixSink sink(*m.matrix, m.point_gid.data(), m.col_lid.data(), m.num_owned, s.fields.get(field::volume),
+                  m.prescribed.data());
   for (auto& b : s.blocks) b.material->add_tangent(s.context(b), sink);
   const double one = 1.0;
   for (int k = 0; k < 3 * m.num_owned; ++k)

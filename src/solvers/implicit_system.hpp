@@ -12,7 +12,7 @@ namespace kerf {
 
 struct LinearSolverOptions {
   std::string method = "CG";             // Belos: "CG" (K is symmetric positive definite) or "GMRES"
-  std::string preconditioner = "RILUK";  // Ifpack2: "RILUK" (ILU(0)), "Jacobi" or "None"
+  std::string preconditioner = "Jacobi";  // Ifpack2: "Jacobi", "RILUK" (ILU(0)) or "None"
   int max_iterations = 0;                // 0: the number of rows
   double tolerance = 1e-8;               // relative residual of the linear solve
 };

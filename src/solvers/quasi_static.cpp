@@ -62,8 +62,9 @@ class QuasiStatic : public Solver {
         .optional_double("Belos Relative Tolerance", 1e-8, "",
                          "relative residual of each linear solve (Peridigm's default is 1e-4)", 0.0, true)
         .optional_bool("Belos Print Status", false, "accepted for Peridigm decks (Kerf logs linear iterations per load step)")
-        .optional_string("Kerf Preconditioner", "RILUK", "Ifpack2 preconditioner of the linear solves: RILUK (ILU(0)), Jacobi or None",
-                         {"RILUK", "Jacobi", "None"})
+        .optional_string("Kerf Preconditioner", "Jacobi",
+                         "Ifpack2 preconditioner of the linear solves: Jacobi, RILUK (ILU(0); falls back to Jacobi if it breaks down) or None",
+                         {"Jacobi", "RILUK", "None"})
         .optional_double("Damped Newton Diagonal Scale Factor", 1.0001, "", "accepted at its default only (Kerf halves the load step instead of damping)")
         .optional_double("Damped Newton Diagonal Shift Factor", 0.00001, "", "accepted at its default only (as above)")
         .optional_bool("Verbose", false, "log every Newton iteration's residual")
@@ -186,8 +187,13 @@ class QuasiStatic : public Solver {
       bool failed = false;
       std::string why;
       while (measure > tolerance && iterations < max_iterations_) {
+        auto t0 = std::chrono::steady_clock::now();
         system.assemble(s, prescribed.data());
+        auto t1 = std::chrono::steady_clock::now();
         const LinearSolveResult lin = system.solve(r.data(), dir.data());
+        auto t2 = std::chrono::steady_clock::now();
+        assemble_seconds_ += std::chrono::duration<double>(t1 - t0).count();
+        solve_seconds_ += std::chrono::duration<double>(t2 - t1).count();
         linear += lin.iterations;
         ++iterations;
         if (!lin.converged) {
@@ -259,8 +265,11 @@ class QuasiStatic : public Solver {
     rc.steps_taken += converged_steps;
     rc.first_step += converged_steps;
     if (log)
-      std::fprintf(stderr, "QuasiStatic: %d load steps, %lld Newton iterations, %lld linear iterations\n", converged_steps,
-                   rc.output_context.nonlinear_solver_iterations, linear_total);
+      std::fprintf(stderr,
+                   "QuasiStatic: %d load steps, %lld Newton iterations, %lld linear iterations; stiffness assembly %.3f s, "
+                   "linear solves %.3f s\n",
+                   converged_steps, rc.output_context.nonlinear_solver_iterations, linear_total, assemble_seconds_,
+                   solve_seconds_);
   }
 
  private:
@@ -354,6 +363,7 @@ class QuasiStatic : public Solver {
   LinearSolverOptions linear_;
   bool verbose_ = false, reduce_remaining_ = false;
   int max_cuts_per_step_ = 4, max_cuts_total_ = 1000;
+  double assemble_seconds_ = 0, solve_seconds_ = 0;  // rank 0's wall time, for the summary line
 };
 
 }  // namespace
