@@ -199,7 +199,7 @@ ImplicitSystem::ImplicitSystem(Scene& s, const LinearSolverOptions& options) : i
 
 ImplicitSystem::~ImplicitSystem() = default;
 
-void ImplicitSystem::assemble(Scene& s, const char* prescribed) {
+void ImplicitSystem::assemble(Scene& s, const char* prescribed, const double* diagonal) {
   Impl& m = *impl_;
   std::fill(m.prescribed.begin(), m.prescribed.end(), 0.0);
   for (int k = 0; k < 3 * m.num_owned; ++k) m.prescribed[k] = prescribed[k] ? 1.0 : 0.0;
@@ -210,12 +210,12 @@ void ImplicitSystem::assemble(Scene& s, const char* prescribed) {
   MatrixSink sink(*m.matrix, m.point_gid.data(), m.col_lid.data(), m.num_owned, s.fields.get(field::volume),
                   m.prescribed.data());
   for (auto& b : s.blocks) b.material->add_tangent(s.context(b), sink);
-  const double one = 1.0;
-  for (int k = 0; k < 3 * m.num_owned; ++k)
-    if (prescribed[k]) {
-      const long long g = 3 * m.point_gid[k / 3] + k % 3;
-      m.matrix->sumIntoGlobalValues(g, Teuchos::ArrayView<const long long>(&g, 1), Teuchos::ArrayView<const double>(&one, 1));
-    }
+  for (int k = 0; k < 3 * m.num_owned; ++k) {
+    const double value = prescribed[k] ? 1.0 : diagonal ? diagonal[k] : 0.0;
+    if (value == 0.0) continue;
+    const int lid = m.col_lid[k];
+    m.matrix->sumIntoLocalValues(k, Teuchos::ArrayView<const int>(&lid, 1), Teuchos::ArrayView<const double>(&value, 1));
+  }
   m.matrix->fillComplete(m.map, m.map);
 }
 

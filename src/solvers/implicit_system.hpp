@@ -32,8 +32,9 @@ class ImplicitSystem {
   ImplicitSystem& operator=(const ImplicitSystem&) = delete;
 
   // K at the scene's current positions (damage as last evaluated). `prescribed`: 3 flags per owned
-  // point.
-  void assemble(Scene& scene, const char* prescribed);
+  // point. `diagonal` (optional, 3 per owned point): added to the free DOFs' diagonal (the mass
+  // term of implicit dynamics).
+  void assemble(Scene& scene, const char* prescribed, const double* diagonal = nullptr);
   // Solves K x = rhs (owned DOFs, field layout); x starts from zero.
   LinearSolveResult solve(const double* rhs, double* x);
 
