@@ -44,6 +44,12 @@ class Material {
   // Adds d f / d y of the block's bonds at the current positions (after compute_force's state,
   // e.g. damage, is current) into `sink`.
   virtual void add_tangent(const BlockContext& block, TangentSink& sink) {}
+  // Matrix-free forms of the same tangent. apply_tangent: out += (d f / d y) w, with `w` and `out`
+  // over local points (3 per point; w valid on ghosts, ghost entries of out summed into their owners
+  // by the framework). add_tangent_diagonal: the 3 x 3 diagonal blocks of d f / d y (9 per local
+  // point, row-major), likewise summed.
+  virtual void apply_tangent(const BlockContext& block, const double* w, double* out) {}
+  virtual void add_tangent_diagonal(const BlockContext& block, double* diagonal) {}
 
   virtual double density() const = 0;
   // Bulk modulus for the Silling-Askari stable time step estimate.

@@ -180,4 +180,65 @@ TEST(Tangent, RigidTranslationOfTheReferenceGivesNoForce) {
   }
 }
 
+// The matrix-free forms (tangent_apply, tangent_diagonal) give the same numbers as the dense
+// tangent: (d f/d y) w for a random w, and its 3 x 3 diagonal blocks.
+template <class Apply, class Diagonal>
+void expect_matrix_free_matches(const Cloud& c, DenseSink& t, Apply apply, Diagonal diagonal) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> w(3 * c.n), out(3 * c.n, 0.0), diag(9 * c.n, 0.0);
+  for (auto& v : w) v = u(rng);
+  apply(w, out);
+  diagonal(diag);
+  double worst = 0, scale = 0;
+  for (int p = 0; p < 3 * c.n; ++p) {
+    double dense = 0;
+    for (int q = 0; q < 3 * c.n; ++q) dense += t.at(p, q) * w[q];
+    worst = std::max(worst, std::abs(dense - out[p]));
+    scale = std::max(scale, std::abs(dense));
+  }
+  EXPECT_LT(worst / scale, 1e-12);
+  worst = 0, scale = 0;
+  for (int i = 0; i < c.n; ++i)
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k) {
+        worst = std::max(worst, std::abs(t.at(3 * i + r, 3 * i + k) - diag[9 * i + 3 * r + k]));
+        scale = std::max(scale, std::abs(t.at(3 * i + r, 3 * i + k)));
+      }
+  EXPECT_LT(worst / scale, 1e-12);
+}
+
+TEST(Tangent, LpsMatrixFreeMatchesTheDenseTangent) {
+  Cloud c;
+  auto t = lps_tangent(c);
+  std::vector<double> scratch(12 * c.n);
+  expect_matrix_free_matches(
+      c, t,
+      [&](const std::vector<double>& w, std::vector<double>& out) {
+        lps::tangent_apply(0, c.n, c.offsets.data(), c.neighbors.data(), c.x.data(), c.y.data(), c.volume.data(),
+                           c.damage.data(), c.m.data(), c.horizon.data(), kBulk, kShear, Cloud::omega, w.data(),
+                           out.data(), scratch.data());
+      },
+      [&](std::vector<double>& diag) {
+        lps::tangent_diagonal(0, c.n, c.offsets.data(), c.neighbors.data(), c.x.data(), c.y.data(), c.volume.data(),
+                              c.damage.data(), c.m.data(), c.horizon.data(), kBulk, kShear, Cloud::omega, diag.data(),
+                              scratch.data());
+      });
+}
+
+TEST(Tangent, PmbMatrixFreeMatchesTheDenseTangent) {
+  Cloud c;
+  auto t = pmb_tangent(c);
+  expect_matrix_free_matches(
+      c, t,
+      [&](const std::vector<double>& w, std::vector<double>& out) {
+        pmb::tangent_apply(0, c.n, c.offsets.data(), c.neighbors.data(), c.x.data(), c.y.data(), c.volume.data(),
+                           c.damage.data(), c.horizon.data(), kBulk, w.data(), out.data());
+      },
+      [&](std::vector<double>& diag) {
+        pmb::tangent_diagonal(0, c.n, c.offsets.data(), c.neighbors.data(), c.x.data(), c.y.data(), c.volume.data(),
+                              c.damage.data(), c.horizon.data(), kBulk, diag.data());
+      });
+}
+
 }  // namespace

@@ -82,6 +82,27 @@ class Elastic : public Material {
     });
   }
 
+  void apply_tangent(const BlockContext& b, const double* w, double* out) override {
+    FieldStore& f = *b.fields;
+    const float* damage = f.has_bond_field(field::bond_damage) ? f.bond(field::bond_damage) : nullptr;
+    tangent_scratch_.resize(std::max(tangent_scratch_.size(), 2 * scratch_.size()));  // 12 per bond
+    with_influence_function(b, [&](const auto& omega) {
+      lps::tangent_apply(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates), f.get(field::current_position),
+                         f.get(field::volume), damage, f.get(kWeightedVolume), f.get(field::horizon), c_.bulk, c_.shear,
+                         omega, w, out, tangent_scratch_.data());
+    });
+  }
+  void add_tangent_diagonal(const BlockContext& b, double* diagonal) override {
+    FieldStore& f = *b.fields;
+    const float* damage = f.has_bond_field(field::bond_damage) ? f.bond(field::bond_damage) : nullptr;
+    tangent_scratch_.resize(std::max(tangent_scratch_.size(), 2 * scratch_.size()));
+    with_influence_function(b, [&](const auto& omega) {
+      lps::tangent_diagonal(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates),
+                            f.get(field::current_position), f.get(field::volume), damage, f.get(kWeightedVolume),
+                            f.get(field::horizon), c_.bulk, c_.shear, omega, diagonal, tangent_scratch_.data());
+    });
+  }
+
   double density() const override { return density_; }
   double bulk_modulus() const override { return c_.bulk; }
 

@@ -20,6 +20,43 @@ namespace kerf::lps {
 // Scratch doubles the tangent of a point with `n` bonds needs.
 inline size_t tangent_scratch_size(int n) { return 9 * static_cast<size_t>(n + 1) * (n + 1) + 12 * static_cast<size_t>(n); }
 
+// Per-bond data of point i's neighborhood in `bond` (12 doubles a bond: z, L, e, w, d, M[3],
+// g[3]); returns theta_i.
+template <class Omega>
+double neighborhood_state(int i, const int* offsets, const int* neighbors, const double* x, const double* y,
+                          const double* volume, const float* bond_damage, const double* m, const double* horizon,
+                          const Omega& omega, double* bond) {
+  const int first = offsets[i], n = offsets[i + 1] - first;
+  const double mi = m[i], hi = horizon[i];
+  double theta = 0.0;
+  for (int b = 0; b < n; ++b) {
+    const int j = neighbors[first + b];
+    double* s = bond + 12 * b;
+    const double dx = x[3 * j] - x[3 * i], dy = x[3 * j + 1] - x[3 * i + 1], dz = x[3 * j + 2] - x[3 * i + 2];
+    const double z = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double Y0 = y[3 * j] - y[3 * i], Y1 = y[3 * j + 1] - y[3 * i + 1], Y2 = y[3 * j + 2] - y[3 * i + 2];
+    const double L = std::sqrt(Y0 * Y0 + Y1 * Y1 + Y2 * Y2);
+    const double d = bond_damage ? 1.0 - bond_damage[first + b] : 1.0;
+    const double w = omega(z, hi);
+    s[0] = z, s[1] = L, s[2] = L - z, s[3] = w, s[4] = d;
+    s[5] = L > 0.0 ? Y0 / L : 0.0, s[6] = L > 0.0 ? Y1 / L : 0.0, s[7] = L > 0.0 ? Y2 / L : 0.0;
+    const double gcoef = 3.0 * w * d * z * volume[j] / mi;
+    s[8] = gcoef * s[5], s[9] = gcoef * s[6], s[10] = gcoef * s[7];
+    theta += 3.0 * w * d * z * s[2] * volume[j] / mi;
+  }
+  return theta;
+}
+
+// The bond-local block K_b = c2 M M^T + (t/L)(I - M M^T) (zero for a bond of zero length).
+inline void bond_local_block(const double* s, double theta, double kappa, double alpha, double K[3][3]) {
+  const double z = s[0], L = s[1], e = s[2], w = s[3], d = s[4];
+  const double* M = s + 5;
+  const double t = d * (w * theta * kappa * z + d * w * alpha * e);
+  const double c2 = d * d * w * alpha, tl = L > 0.0 ? t / L : 0.0;
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 3; ++k) K[r][k] = L > 0.0 ? c2 * M[r] * M[k] + tl * ((r == k ? 1.0 : 0.0) - M[r] * M[k]) : 0.0;
+}
+
 // `Sink` has add(int row, int ncols, const int* cols, const double* vals): vals 3 x 3 ncols
 // row-major; `cols` (n + 1 local ids: i, then i's neighbors) is given in `cols_scratch`.
 template <class Omega, class Sink>
@@ -33,31 +70,14 @@ void tangent(int begin, int end, const int* offsets, const int* neighbors, const
     const int w3 = 3 * (n + 1);          // values per component row of one point row
     double* dense = scratch;             // (n + 1) point rows x 3 x w3
     double* bond = scratch + 9 * static_cast<size_t>(n + 1) * (n + 1);  // 12 per bond
-    const double mi = m[i], hi = horizon[i], vi = volume[i];
+    const double mi = m[i], vi = volume[i];
     const double alpha = 15.0 * shear / mi, kappa = 3.0 * bulk / mi - alpha / 3.0;
-    // Bond geometry and the dilatation.
-    double theta = 0.0;
-    for (int b = 0; b < n; ++b) {
-      const int j = nbr[b];
-      double* s = bond + 12 * b;
-      const double dx = x[3 * j] - x[3 * i], dy = x[3 * j + 1] - x[3 * i + 1], dz = x[3 * j + 2] - x[3 * i + 2];
-      const double z = std::sqrt(dx * dx + dy * dy + dz * dz);
-      const double Y0 = y[3 * j] - y[3 * i], Y1 = y[3 * j + 1] - y[3 * i + 1], Y2 = y[3 * j + 2] - y[3 * i + 2];
-      const double L = std::sqrt(Y0 * Y0 + Y1 * Y1 + Y2 * Y2);
-      const double d = bond_damage ? 1.0 - bond_damage[first + b] : 1.0;
-      const double w = omega(z, hi);
-      s[0] = z, s[1] = L, s[2] = L - z, s[3] = w, s[4] = d;
-      s[5] = L > 0.0 ? Y0 / L : 0.0, s[6] = L > 0.0 ? Y1 / L : 0.0, s[7] = L > 0.0 ? Y2 / L : 0.0;
-      const double gcoef = 3.0 * w * d * z * volume[j] / mi;
-      s[8] = gcoef * s[5], s[9] = gcoef * s[6], s[10] = gcoef * s[7];
-      theta += 3.0 * w * d * z * s[2] * volume[j] / mi;
-    }
+    const double theta = neighborhood_state(i, offsets, neighbors, x, y, volume, bond_damage, m, horizon, omega, bond);
     // g of every column point: column 0 is i itself.
-    auto g = [&](int c, int k) { return c == 0 ? 0.0 : bond[12 * (c - 1) + 8 + k]; };
     double g0[3] = {0.0, 0.0, 0.0};
     for (int b = 0; b < n; ++b)
       for (int k = 0; k < 3; ++k) g0[k] -= bond[12 * b + 8 + k];
-    auto gcol = [&](int c, int k) { return c == 0 ? g0[k] : g(c, k); };
+    auto gcol = [&](int c, int k) { return c == 0 ? g0[k] : bond[12 * (c - 1) + 8 + k]; };
     // Dilatation part: row i gets a (x) g_c with a = sum_b V_j c1_b M_b; row j_b gets -V_i c1_b M_b (x) g_c.
     double a[3] = {0.0, 0.0, 0.0};
     for (int b = 0; b < n; ++b) {
@@ -76,26 +96,92 @@ void tangent(int begin, int end, const int* offsets, const int* neighbors, const
         for (int k = 0; k < 3; ++k) dense[r * w3 + 3 * c + k] = a[r] * gcol(c, k);
     // Bond-local part K_b at columns j_b (+) and i (-), rows i (times V_j) and j_b (times -V_i).
     for (int b = 0; b < n; ++b) {
-      const double* s = bond + 12 * b;
-      const double z = s[0], L = s[1], e = s[2], w = s[3], d = s[4];
-      if (!(L > 0.0)) continue;
-      const double* Mb = s + 5;
-      const double t = d * (w * theta * kappa * z + d * w * alpha * e);
-      const double c2 = d * d * w * alpha, tl = t / L;
+      double K[3][3];
+      bond_local_block(bond + 12 * b, theta, kappa, alpha, K);
       const double vj = volume[nbr[b]];
       double* row_b = dense + static_cast<size_t>(b + 1) * 3 * w3;
       for (int r = 0; r < 3; ++r)
         for (int k = 0; k < 3; ++k) {
-          const double K = c2 * Mb[r] * Mb[k] + tl * ((r == k ? 1.0 : 0.0) - Mb[r] * Mb[k]);
-          dense[r * w3 + 3 * (b + 1) + k] += vj * K;
-          dense[r * w3 + k] -= vj * K;
-          row_b[r * w3 + 3 * (b + 1) + k] -= vi * K;
-          row_b[r * w3 + k] += vi * K;
+          dense[r * w3 + 3 * (b + 1) + k] += vj * K[r][k];
+          dense[r * w3 + k] -= vj * K[r][k];
+          row_b[r * w3 + 3 * (b + 1) + k] -= vi * K[r][k];
+          row_b[r * w3 + k] += vi * K[r][k];
         }
     }
     cols_scratch[0] = i;
     for (int b = 0; b < n; ++b) cols_scratch[b + 1] = nbr[b];
     for (int r = 0; r <= n; ++r) sink.add(cols_scratch[r], n + 1, cols_scratch, dense + static_cast<size_t>(r) * 3 * w3);
+  }
+}
+
+// Matrix-free: out += (d f / d y) w in O(bonds): per owned i,
+//   d theta = sum_b g_b . (w_j - w_i),  dF_b = c1_b M_b d theta + K_b (w_j - w_i),
+//   out_i += V_j dF_b,  out_j -= V_i dF_b.   `scratch`: 12 doubles per bond of the largest neighborhood.
+template <class Omega>
+void tangent_apply(int begin, int end, const int* offsets, const int* neighbors, const double* x, const double* y,
+                   const double* volume, const float* bond_damage, const double* m, const double* horizon, double bulk,
+                   double shear, const Omega& omega, const double* w, double* out, double* scratch) {
+  for (int i = begin; i < end; ++i) {
+    if (!(m[i] > 0.0)) continue;
+    const int first = offsets[i], n = offsets[i + 1] - first;
+    const int* nbr = neighbors + first;
+    const double theta = neighborhood_state(i, offsets, neighbors, x, y, volume, bond_damage, m, horizon, omega, scratch);
+    const double alpha = 15.0 * shear / m[i], kappa = 3.0 * bulk / m[i] - alpha / 3.0, vi = volume[i];
+    double dtheta = 0.0;
+    for (int b = 0; b < n; ++b) {
+      const double* s = scratch + 12 * b;
+      const int j = nbr[b];
+      for (int k = 0; k < 3; ++k) dtheta += s[8 + k] * (w[3 * j + k] - w[3 * i + k]);
+    }
+    for (int b = 0; b < n; ++b) {
+      const double* s = scratch + 12 * b;
+      const int j = nbr[b];
+      double K[3][3];
+      bond_local_block(s, theta, kappa, alpha, K);
+      const double c1 = s[4] * s[3] * s[0] * kappa;
+      const double dw[3] = {w[3 * j] - w[3 * i], w[3 * j + 1] - w[3 * i + 1], w[3 * j + 2] - w[3 * i + 2]};
+      for (int r = 0; r < 3; ++r) {
+        const double dF = c1 * s[5 + r] * dtheta + K[r][0] * dw[0] + K[r][1] * dw[1] + K[r][2] * dw[2];
+        out[3 * i + r] += volume[j] * dF;
+        out[3 * j + r] -= vi * dF;
+      }
+    }
+  }
+}
+
+// The 3 x 3 diagonal blocks of d f / d y (9 per point, row-major): point i's neighborhood adds
+// a (x) g_0 - sum_b V_j K_b to row i (a = sum_b V_j c1_b M_b, g_0 = -sum_b g_b) and
+// -V_i (c1_b M_b (x) g_b + K_b) to each row j_b.
+template <class Omega>
+void tangent_diagonal(int begin, int end, const int* offsets, const int* neighbors, const double* x, const double* y,
+                      const double* volume, const float* bond_damage, const double* m, const double* horizon,
+                      double bulk, double shear, const Omega& omega, double* diagonal, double* scratch) {
+  for (int i = begin; i < end; ++i) {
+    if (!(m[i] > 0.0)) continue;
+    const int first = offsets[i], n = offsets[i + 1] - first;
+    const int* nbr = neighbors + first;
+    const double theta = neighborhood_state(i, offsets, neighbors, x, y, volume, bond_damage, m, horizon, omega, scratch);
+    const double alpha = 15.0 * shear / m[i], kappa = 3.0 * bulk / m[i] - alpha / 3.0, vi = volume[i];
+    double a[3] = {0.0, 0.0, 0.0}, g0[3] = {0.0, 0.0, 0.0};
+    double* di = diagonal + 9 * i;
+    for (int b = 0; b < n; ++b) {
+      const double* s = scratch + 12 * b;
+      const int j = nbr[b];
+      const double c1 = s[4] * s[3] * s[0] * kappa;
+      double K[3][3];
+      bond_local_block(s, theta, kappa, alpha, K);
+      double* dj = diagonal + 9 * j;
+      for (int r = 0; r < 3; ++r) {
+        a[r] += volume[j] * c1 * s[5 + r];
+        g0[r] -= s[8 + r];
+        for (int k = 0; k < 3; ++k) {
+          di[3 * r + k] -= volume[j] * K[r][k];
+          dj[3 * r + k] -= vi * (c1 * s[5 + r] * s[8 + k] + K[r][k]);
+        }
+      }
+    }
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k) di[3 * r + k] += a[r] * g0[k];
   }
 }
 

@@ -41,6 +41,20 @@ class ElasticBondBased : public Material {
                  f.get(field::volume), damage, f.get(field::horizon), bulk_, sink);
   }
 
+  void apply_tangent(const BlockContext& b, const double* w, double* out) override {
+    FieldStore& f = *b.fields;
+    const float* damage = f.has_bond_field(field::bond_damage) ? f.bond(field::bond_damage) : nullptr;
+    pmb::tangent_apply(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates), f.get(field::current_position),
+                       f.get(field::volume), damage, f.get(field::horizon), bulk_, w, out);
+  }
+  void add_tangent_diagonal(const BlockContext& b, double* diagonal) override {
+    FieldStore& f = *b.fields;
+    const float* damage = f.has_bond_field(field::bond_damage) ? f.bond(field::bond_damage) : nullptr;
+    pmb::tangent_diagonal(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates),
+                          f.get(field::current_position), f.get(field::volume), damage, f.get(field::horizon), bulk_,
+                          diagonal);
+  }
+
   double density() const override { return density_; }
   double bulk_modulus() const override { return bulk_; }
 
