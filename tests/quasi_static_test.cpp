@@ -102,6 +102,7 @@ const char* kDeck = R"(<ParameterList>
 
 struct Records {
   std::vector<double> times, iterations;  // per record: time, Nonlinear_Solver_Iterations
+  std::vector<double> last_displacement_x;  // DisplacementX of the last record
 };
 
 Records read_records(const std::string& file) {
@@ -119,6 +120,12 @@ Records read_records(const std::string& file) {
   for (int k = 1; k <= n && globals > 0; ++k) {
     ex_get_var(exo, k, EX_GLOBAL, 1, 1, globals, values.data());
     r.iterations.push_back(values[0]);
+  }
+  int nodes = static_cast<int>(ex_inquire_int(exo, EX_INQ_NODES)), nodal = 0;
+  ex_get_variable_param(exo, EX_NODAL, &nodal);
+  if (n > 0 && nodal > 0) {
+    r.last_displacement_x.resize(nodes);
+    ex_get_var(exo, n, EX_NODAL, 1, 1, nodes, r.last_displacement_x.data());
   }
   ex_close(exo);
   return r;
@@ -150,6 +157,29 @@ TEST(QuasiStatic, AStepThatCannotConvergeStopsWithTheLastConvergedStepKept) {
   EXPECT_NE(r.err.find("The outputs hold the last converged load step (time 1.25)"), std::string::npos) << r.err;
   const Records rec = read_records(dir.file("bar.e"));
   EXPECT_EQ(rec.times, (std::vector<double>{0.0, 1.0, 1.25}));
+}
+
+// The assembled stiffness (with ILU(0) or Jacobi) and the matrix-free one give the same answer.
+TEST(QuasiStatic, AssembledAndMatrixFreeTangentsAgree) {
+  std::vector<std::vector<double>> results;
+  for (const char* choice : {"", "Assembled|RILUK", "Assembled|Jacobi"}) {
+    TempDir dir;
+    std::string deck = replace_once(kDeck, "TOLERANCE", "1.0e-3");
+    const std::string c = choice;
+    if (!c.empty())
+      deck = replace_once(deck, "<ParameterList name=\"Adaptive Load-Stepping\">",
+                          "<Parameter name=\"Kerf Tangent\" type=\"string\" value=\"" + c.substr(0, c.find('|')) +
+                              "\"/><Parameter name=\"Kerf Preconditioner\" type=\"string\" value=\"" +
+                              c.substr(c.find('|') + 1) + "\"/><ParameterList name=\"Adaptive Load-Stepping\">");
+    kerf_test::write_file(dir.file("bar.xml"), deck);
+    const auto r = run_kerf({"bar.xml", "--quiet"}, dir.path());
+    ASSERT_EQ(r.exit_code, 0) << choice << ": " << r.err;
+    results.push_back(read_records(dir.file("bar.e")).last_displacement_x);
+    ASSERT_EQ(results.back().size(), 16u);
+  }
+  for (size_t k = 1; k < results.size(); ++k)
+    for (size_t i = 0; i < 16; ++i) EXPECT_NEAR(results[k][i], results[0][i], 1e-12) << "variant " << k << " point " << i;
+  EXPECT_NEAR(results[0][3], 0.001, 1e-15);  // the pulled end
 }
 
 }  // namespace

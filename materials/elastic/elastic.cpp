@@ -48,7 +48,8 @@ class Elastic : public Material {
     FieldStore& f = *b.fields;
     int largest = 0;
     for (int i = b.begin; i < b.end; ++i) largest = std::max(largest, b.offsets[i + 1] - b.offsets[i]);
-    scratch_.assign(6 * static_cast<size_t>(largest), 0.0);
+    // One material may serve several blocks: keep room for the largest neighborhood of any.
+    scratch_.resize(std::max(scratch_.size(), 6 * static_cast<size_t>(largest)), 0.0);
     with_influence_function(b, [&](const auto& omega) {
       lps::weighted_volume(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates), f.get(field::volume),
                            f.get(field::horizon), omega, f.get(kWeightedVolume));
@@ -85,7 +86,7 @@ class Elastic : public Material {
   void apply_tangent(const BlockContext& b, const double* w, double* out) override {
     FieldStore& f = *b.fields;
     const float* damage = f.has_bond_field(field::bond_damage) ? f.bond(field::bond_damage) : nullptr;
-    tangent_scratch_.resize(std::max(tangent_scratch_.size(), 2 * scratch_.size()));  // 12 per bond
+    reserve_tangent_scratch(b);
     with_influence_function(b, [&](const auto& omega) {
       lps::tangent_apply(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates), f.get(field::current_position),
                          f.get(field::volume), damage, f.get(kWeightedVolume), f.get(field::horizon), c_.bulk, c_.shear,
@@ -95,7 +96,7 @@ class Elastic : public Material {
   void add_tangent_diagonal(const BlockContext& b, double* diagonal) override {
     FieldStore& f = *b.fields;
     const float* damage = f.has_bond_field(field::bond_damage) ? f.bond(field::bond_damage) : nullptr;
-    tangent_scratch_.resize(std::max(tangent_scratch_.size(), 2 * scratch_.size()));
+    reserve_tangent_scratch(b);
     with_influence_function(b, [&](const auto& omega) {
       lps::tangent_diagonal(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates),
                             f.get(field::current_position), f.get(field::volume), damage, f.get(kWeightedVolume),
@@ -107,6 +108,13 @@ class Elastic : public Material {
   double bulk_modulus() const override { return c_.bulk; }
 
  private:
+  // 12 doubles per bond of the block's largest neighborhood (lps::tangent_apply, tangent_diagonal).
+  void reserve_tangent_scratch(const BlockContext& b) {
+    int largest = 0;
+    for (int i = b.begin; i < b.end; ++i) largest = std::max(largest, b.offsets[i + 1] - b.offsets[i]);
+    if (tangent_scratch_.size() < 12 * static_cast<size_t>(largest)) tangent_scratch_.resize(12 * static_cast<size_t>(largest));
+  }
+
   double density_;
   ElasticConstants c_;
   std::vector<double> scratch_;  // per-bond geometry of one neighborhood (see lps_kernels.hpp)

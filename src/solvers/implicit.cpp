@@ -34,8 +34,11 @@ class Implicit : public Solver {
         .optional_double("Gamma", 0.5, "", "Newmark gamma", 0.0)
         .optional_double("Absolute Tolerance", 1e-6, "m", "convergence when |beta dt^2 (rho a - f - b)|_2 <= this", 0.0, true)
         .optional_int("Maximum Solver Iterations", 10, "Newton iterations per time step (Peridigm allows one more)", 0)
-        .optional_string("Kerf Preconditioner", "Jacobi", "Ifpack2 preconditioner of the CG solves: Jacobi, RILUK or None",
+        .optional_string("Kerf Preconditioner", "Jacobi", "preconditioner of the CG solves: Jacobi, RILUK (assembled only) or None",
                          {"Jacobi", "RILUK", "None"})
+        .optional_string("Kerf Tangent", "Matrix-Free",
+                         "Matrix-Free: K applied in O(bonds) per product (3x3 block Jacobi); Assembled: a CrsMatrix (O(neighbors^2) entries per point for LPS)",
+                         {"Matrix-Free", "Assembled"})
         .optional_bool("Verbose", false, "log every Newton iteration's residual");
   }
   Implicit(const Teuchos::ParameterList& p, const std::string& path)
@@ -47,6 +50,9 @@ class Implicit : public Solver {
         verbose_(get_bool(p, "Verbose", path)),
         path_(path) {
     linear_.preconditioner = get_string(p, "Kerf Preconditioner", path);
+    linear_.matrix_free = get_string(p, "Kerf Tangent", path) == "Matrix-Free";
+    if (linear_.matrix_free && linear_.preconditioner == "RILUK")
+      throw DeckError(join_path(path, "Kerf Preconditioner"), "RILUK needs the assembled tangent ('Kerf Tangent' = 'Assembled')");
     linear_.tolerance = 1e-10;  // Peridigm's fixed CG tolerance for Implicit
   }
 
@@ -75,8 +81,8 @@ class Implicit : public Solver {
       std::fill(a, a + n3, 0.0);
     }
     if (log)
-      std::fprintf(stderr, "Implicit: dt = %s s, %lld steps, stiffness matrix %lld rows, %lld nonzeros\n", fmt(dt).c_str(),
-                   nsteps, system.global_rows(), system.global_nonzeros());
+      std::fprintf(stderr, "Implicit: dt = %s s, %lld steps, %lld unknowns, %s\n", fmt(dt).c_str(), nsteps,
+                   system.global_rows(), linear_.matrix_free ? "matrix-free tangent" : "assembled stiffness matrix");
     std::vector<double> u2(n3), v2(n3), R(n3), rhs(n3), d(n3), mass(n3), du(n3);
     std::vector<char> prescribed(n3);
     for (int q = 0; q < n3; ++q) mass[q] = vol[q / 3] * rho[q / 3] / bdt2;

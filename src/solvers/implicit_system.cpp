@@ -12,6 +12,7 @@
 #include <Tpetra_MultiVector.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace kerf {
 
@@ -112,6 +113,7 @@ std::vector<std::vector<int>> point_sparsity(const Scene& s) {
 
 struct ImplicitSystem::Impl {
   LinearSolverOptions options;
+  Scene* scene = nullptr;
   Teuchos::RCP<const Teuchos::Comm<int>> comm;
   Teuchos::RCP<const Map> map;
   Teuchos::RCP<Matrix> matrix;
@@ -119,13 +121,93 @@ struct ImplicitSystem::Impl {
   std::vector<double> prescribed;     // 3 per local point, ghosts imported
   std::vector<int> col_lid;           // 3 per local point: its DOFs' column-map indices
   int num_owned = 0;
+  // Matrix-free: the state of the last assemble() and work arrays over local points.
+  std::vector<char> fixed;            // 3 per owned point
+  std::vector<double> mass;           // 3 per owned point (0 without a mass term)
+  std::vector<double> block_inverse;  // 9 per owned point: inverses of K's 3 x 3 diagonal blocks
+  std::vector<double> w, out;         // 3 per local point
 };
+
+namespace {
+
+// K w over the owned DOFs without a matrix: w's prescribed entries are dropped (K's identity
+// columns), ghosts imported, the materials' tangents applied, ghost contributions summed back.
+class TangentOperator : public OP {
+ public:
+  explicit TangentOperator(ImplicitSystem::Impl& m) : m_(m) {}
+  Teuchos::RCP<const Map> getDomainMap() const override { return m_.map; }
+  Teuchos::RCP<const Map> getRangeMap() const override { return m_.map; }
+  void apply(const MV& X, MV& Y, Teuchos::ETransp mode, double alpha, double beta) const override {
+    Scene& s = *m_.scene;
+    const double* vol = s.fields.get(field::volume);
+    const size_t n = 3 * static_cast<size_t>(m_.num_owned);
+    for (size_t j = 0; j < X.getNumVectors(); ++j) {
+      auto x = X.getData(j);
+      auto y = Y.getDataNonConst(j);
+      std::fill(m_.w.begin(), m_.w.end(), 0.0);
+      std::fill(m_.out.begin(), m_.out.end(), 0.0);
+      for (size_t k = 0; k < n; ++k) m_.w[k] = m_.fixed[k] ? 0.0 : x[k];
+      if (s.halo) s.halo->import(m_.w.data(), 3);
+      for (auto& b : s.blocks) b.material->apply_tangent(s.context(b), m_.w.data(), m_.out.data());
+      if (s.halo) s.halo->sum_into_owners(m_.out.data(), 3);
+      for (size_t k = 0; k < n; ++k) {
+        const double kx = m_.fixed[k] ? x[k] : -vol[k / 3] * m_.out[k] + m_.mass[k] * x[k];
+        y[k] = beta == 0.0 ? alpha * kx : alpha * kx + beta * y[k];
+      }
+    }
+  }
+
+ private:
+  ImplicitSystem::Impl& m_;
+};
+
+// The inverses of K's 3 x 3 diagonal blocks applied point by point.
+class BlockJacobi : public OP {
+ public:
+  explicit BlockJacobi(const ImplicitSystem::Impl& m) : m_(m) {}
+  Teuchos::RCP<const Map> getDomainMap() const override { return m_.map; }
+  Teuchos::RCP<const Map> getRangeMap() const override { return m_.map; }
+  void apply(const MV& X, MV& Y, Teuchos::ETransp mode, double alpha, double beta) const override {
+    for (size_t j = 0; j < X.getNumVectors(); ++j) {
+      auto x = X.getData(j);
+      auto y = Y.getDataNonConst(j);
+      for (int i = 0; i < m_.num_owned; ++i) {
+        const double* B = m_.block_inverse.data() + 9 * i;
+        for (int r = 0; r < 3; ++r) {
+          const double v = B[3 * r] * x[3 * i] + B[3 * r + 1] * x[3 * i + 1] + B[3 * r + 2] * x[3 * i + 2];
+          y[3 * i + r] = beta == 0.0 ? alpha * v : alpha * v + beta * y[3 * i + r];
+        }
+      }
+    }
+  }
+
+ private:
+  const ImplicitSystem::Impl& m_;
+};
+
+// Inverse of a 3 x 3 matrix (row-major) by cofactors; false when singular.
+bool invert3(const double* a, double* inv) {
+  const double c00 = a[4] * a[8] - a[5] * a[7], c01 = a[5] * a[6] - a[3] * a[8], c02 = a[3] * a[7] - a[4] * a[6];
+  const double det = a[0] * c00 + a[1] * c01 + a[2] * c02;
+  if (!(std::abs(det) > 0.0) || !std::isfinite(det)) return false;
+  const double d = 1.0 / det;
+  inv[0] = c00 * d, inv[1] = (a[2] * a[7] - a[1] * a[8]) * d, inv[2] = (a[1] * a[5] - a[2] * a[4]) * d;
+  inv[3] = c01 * d, inv[4] = (a[0] * a[8] - a[2] * a[6]) * d, inv[5] = (a[2] * a[3] - a[0] * a[5]) * d;
+  inv[6] = c02 * d, inv[7] = (a[1] * a[6] - a[0] * a[7]) * d, inv[8] = (a[0] * a[4] - a[1] * a[3]) * d;
+  return true;
+}
+
+}  // namespace
 
 LinearSolveResult solve_with(ImplicitSystem::Impl& m, const std::string& preconditioner, const Teuchos::RCP<MV>& b,
                              const Teuchos::RCP<MV>& sol) {
-  auto problem = Teuchos::rcp(new Belos::LinearProblem<double, MV, OP>(m.matrix, sol, b));
+  Teuchos::RCP<const OP> op = m.options.matrix_free ? Teuchos::RCP<const OP>(Teuchos::rcp(new TangentOperator(m)))
+                                                    : Teuchos::RCP<const OP>(m.matrix);
+  auto problem = Teuchos::rcp(new Belos::LinearProblem<double, MV, OP>(op, sol, b));
   Teuchos::RCP<Ifpack2::Preconditioner<double, int, long long>> prec;
-  if (preconditioner != "None") {
+  if (m.options.matrix_free) {
+    if (preconditioner != "None") problem->setLeftPrec(Teuchos::rcp(new BlockJacobi(m)));
+  } else if (preconditioner != "None") {
     Teuchos::ParameterList pp;
     std::string type = "RILUK";
     if (preconditioner == "Jacobi") {
@@ -168,6 +250,17 @@ ImplicitSystem::ImplicitSystem(Scene& s, const LinearSolverOptions& options) : i
     for (int d = 0; d < 3; ++d) dofs[3 * i + d] = 3 * m.point_gid[i] + d;
   const Tpetra::global_size_t invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
   m.map = Teuchos::rcp(new Map(invalid, Teuchos::ArrayView<const long long>(dofs), 0, m.comm));
+  m.scene = &s;
+  if (m.options.matrix_free) {
+    if (m.options.preconditioner == "RILUK")
+      throw RunError("the RILUK preconditioner needs the assembled tangent ('Kerf Tangent' = 'Assembled')");
+    m.fixed.assign(3 * static_cast<size_t>(m.num_owned), 0);
+    m.mass.assign(3 * static_cast<size_t>(m.num_owned), 0.0);
+    m.block_inverse.assign(9 * static_cast<size_t>(m.num_owned), 0.0);
+    m.w.assign(3 * static_cast<size_t>(s.dec.num_local), 0.0);
+    m.out.assign(3 * static_cast<size_t>(s.dec.num_local), 0.0);
+    return;
+  }
 
   // Rows of ghost points go to their owners: an owned row is allocated for the sum of what every
   // rank holds for it (an upper bound of their union; the unused room is freed at fillComplete).
@@ -201,6 +294,31 @@ ImplicitSystem::~ImplicitSystem() = default;
 
 void ImplicitSystem::assemble(Scene& s, const char* prescribed, const double* diagonal) {
   Impl& m = *impl_;
+  if (m.options.matrix_free) {
+    // Only the diagonal blocks are formed: K_ii = -V_i (d f/d y)_ii (+ the mass term), with the
+    // prescribed components' rows and columns replaced by the identity, then inverted.
+    const int n3 = 3 * m.num_owned;
+    std::copy(prescribed, prescribed + n3, m.fixed.begin());
+    for (int k = 0; k < n3; ++k) m.mass[k] = diagonal ? diagonal[k] : 0.0;
+    std::vector<double> blocks(9 * static_cast<size_t>(s.dec.num_local), 0.0);
+    for (auto& b : s.blocks) b.material->add_tangent_diagonal(s.context(b), blocks.data());
+    if (s.halo) s.halo->sum_into_owners(blocks.data(), 9);
+    const double* vol = s.fields.get(field::volume);
+    for (int i = 0; i < m.num_owned; ++i) {
+      double B[9];
+      for (int r = 0; r < 3; ++r)
+        for (int k = 0; k < 3; ++k) {
+          const bool fixed = prescribed[3 * i + r] || prescribed[3 * i + k];
+          B[3 * r + k] = fixed ? (r == k ? 1.0 : 0.0) : -vol[i] * blocks[9 * i + 3 * r + k] + (r == k ? m.mass[3 * i + r] : 0.0);
+        }
+      if (!invert3(B, m.block_inverse.data() + 9 * i)) {
+        // A point without bonds: no stiffness to precondition with; leave it unscaled.
+        std::fill(m.block_inverse.begin() + 9 * i, m.block_inverse.begin() + 9 * i + 9, 0.0);
+        for (int r = 0; r < 3; ++r) m.block_inverse[9 * i + 4 * r] = 1.0;
+      }
+    }
+    return;
+  }
   std::fill(m.prescribed.begin(), m.prescribed.end(), 0.0);
   for (int k = 0; k < 3 * m.num_owned; ++k) m.prescribed[k] = prescribed[k] ? 1.0 : 0.0;
   if (s.halo) s.halo->import(m.prescribed.data(), 3);
@@ -261,7 +379,9 @@ LinearSolveResult ImplicitSystem::solve(const double* rhs, double* x) {
 }
 
 long long ImplicitSystem::global_rows() const { return static_cast<long long>(impl_->map->getGlobalNumElements()); }
-long long ImplicitSystem::global_nonzeros() const { return static_cast<long long>(impl_->matrix->getGlobalNumEntries()); }
+long long ImplicitSystem::global_nonzeros() const {
+  return impl_->matrix.is_null() ? 0 : static_cast<long long>(impl_->matrix->getGlobalNumEntries());
+}
 
 void ImplicitSystem::apply(const double* x, double* y) const {
   const Impl& m = *impl_;
@@ -271,7 +391,8 @@ void ImplicitSystem::apply(const double* x, double* y) const {
     auto d = xv.getDataNonConst(0);
     for (size_t k = 0; k < n; ++k) d[k] = x[k];
   }
-  m.matrix->apply(xv, yv);
+  if (m.options.matrix_free) TangentOperator(const_cast<Impl&>(m)).apply(xv, yv, Teuchos::NO_TRANS, 1.0, 0.0);
+  else m.matrix->apply(xv, yv);
   auto d = yv.getData(0);
   for (size_t k = 0; k < n; ++k) y[k] = d[k];
 }

@@ -1,8 +1,10 @@
 #pragma once
-// The linearized system of the implicit solvers: the stiffness matrix K = -d(V f)/du (a Tpetra
-// CrsMatrix over the owned DOFs, the peridynamic sparsity) assembled from the materials' analytic
-// tangents, with prescribed DOFs' rows and columns replaced by the identity, and its solution by a
-// Belos Krylov method with an Ifpack2 preconditioner. Trilinos stays inside implicit_system.cpp.
+// The linearized system of the implicit solvers: the stiffness K = -d(V f)/du over the owned DOFs
+// from the materials' analytic tangents, prescribed DOFs' rows and columns replaced by the
+// identity, solved by a Belos Krylov method. Two forms: matrix-free (K applied in O(bonds) per
+// product, a 3 x 3 block-Jacobi preconditioner from the diagonal blocks), or assembled (a Tpetra
+// CrsMatrix with the peridynamic sparsity, O(neighbors^2) entries per point for state-based
+// materials, Ifpack2 preconditioners). Trilinos stays inside implicit_system.cpp.
 #include "solvers/scene.hpp"
 
 #include <memory>
@@ -11,8 +13,10 @@
 namespace kerf {
 
 struct LinearSolverOptions {
+  bool matrix_free = true;               // false: assemble a CrsMatrix
   std::string method = "CG";             // Belos: "CG" (K is symmetric positive definite) or "GMRES"
-  std::string preconditioner = "Jacobi";  // Ifpack2: "Jacobi", "RILUK" (ILU(0)) or "None"
+  std::string preconditioner = "Jacobi";  // "Jacobi" (3 x 3 blocks matrix-free, Ifpack2's point Jacobi
+                                         // assembled), "RILUK" (ILU(0), assembled only) or "None"
   int max_iterations = 0;                // 0: the number of rows
   double tolerance = 1e-8;               // relative residual of the linear solve
 };

@@ -63,8 +63,11 @@ class QuasiStatic : public Solver {
                          "relative residual of each linear solve (Peridigm's default is 1e-4)", 0.0, true)
         .optional_bool("Belos Print Status", false, "accepted for Peridigm decks (Kerf logs linear iterations per load step)")
         .optional_string("Kerf Preconditioner", "Jacobi",
-                         "Ifpack2 preconditioner of the linear solves: Jacobi, RILUK (ILU(0); falls back to Jacobi if it breaks down) or None",
+                         "preconditioner of the linear solves: Jacobi (3x3 blocks matrix-free, Ifpack2's assembled), RILUK (ILU(0), assembled only; falls back to Jacobi if it breaks down) or None",
                          {"Jacobi", "RILUK", "None"})
+        .optional_string("Kerf Tangent", "Matrix-Free",
+                         "Matrix-Free: K applied in O(bonds) per product (3x3 block Jacobi); Assembled: a CrsMatrix (O(neighbors^2) entries per point for LPS)",
+                         {"Matrix-Free", "Assembled"})
         .optional_double("Damped Newton Diagonal Scale Factor", 1.0001, "", "accepted at its default only (Kerf halves the load step instead of damping)")
         .optional_double("Damped Newton Diagonal Shift Factor", 0.00001, "", "accepted at its default only (as above)")
         .optional_bool("Verbose", false, "log every Newton iteration's residual")
@@ -100,6 +103,9 @@ class QuasiStatic : public Solver {
     linear_.max_iterations = get_int(p, "Belos Maximum Iterations", path);
     linear_.tolerance = get_double(p, "Belos Relative Tolerance", path);
     linear_.preconditioner = get_string(p, "Kerf Preconditioner", path);
+    linear_.matrix_free = get_string(p, "Kerf Tangent", path) == "Matrix-Free";
+    if (linear_.matrix_free && linear_.preconditioner == "RILUK")
+      throw DeckError(join_path(path, "Kerf Preconditioner"), "RILUK needs the assembled tangent ('Kerf Tangent' = 'Assembled')");
     verbose_ = get_bool(p, "Verbose", path);
     if (get_double(p, "Damped Newton Diagonal Scale Factor", path) != 1.0001)
       throw NotSupported(join_path(path, "Damped Newton Diagonal Scale Factor"),
@@ -138,8 +144,10 @@ class QuasiStatic : public Solver {
     ImplicitSystem system(s, linear_);
     const bool log = s.rank == 0 && !rc.quiet;
     if (log)
-      std::fprintf(stderr, "QuasiStatic: %zu load steps, stiffness matrix %lld rows, %lld nonzeros (%.3f s)\n",
-                   times.size() - 1, system.global_rows(), system.global_nonzeros(),
+      std::fprintf(stderr, "QuasiStatic: %zu load steps, %lld unknowns, %s (%.3f s)\n", times.size() - 1,
+                   system.global_rows(),
+                   linear_.matrix_free ? "matrix-free tangent"
+                                       : ("stiffness matrix with " + std::to_string(system.global_nonzeros()) + " nonzeros").c_str(),
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_start).count());
 
     // Peridigm starts quasi-statics at rest.
