@@ -49,6 +49,9 @@ class Material {
   // by the framework). add_tangent_diagonal: the 3 x 3 diagonal blocks of d f / d y (9 per local
   // point, row-major), likewise summed.
   virtual void apply_tangent(const BlockContext& block, const double* w, double* out) {}
+  // Freezes the tangent at the current state: apply_tangent may use it until the next call (so a
+  // Krylov solve need not recompute the geometry for every product).
+  virtual void linearize(const BlockContext& block) {}
   virtual void add_tangent_diagonal(const BlockContext& block, double* diagonal) {}
 
   virtual double density() const = 0;

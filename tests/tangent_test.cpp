@@ -180,7 +180,7 @@ TEST(Tangent, RigidTranslationOfTheReferenceGivesNoForce) {
   }
 }
 
-// The matrix-free forms (tangent_apply, tangent_diagonal) give the same numbers as the dense
+// The matrix-free forms (tangent_linearize + tangent_apply_linearized or tangent_apply, tangent_diagonal) give the same numbers as the dense
 // tangent: (d f/d y) w for a random w, and its 3 x 3 diagonal blocks.
 template <class Apply, class Diagonal>
 void expect_matrix_free_matches(const Cloud& c, DenseSink& t, Apply apply, Diagonal diagonal) {
@@ -211,13 +211,15 @@ void expect_matrix_free_matches(const Cloud& c, DenseSink& t, Apply apply, Diago
 TEST(Tangent, LpsMatrixFreeMatchesTheDenseTangent) {
   Cloud c;
   auto t = lps_tangent(c);
-  std::vector<double> scratch(12 * c.n);
+  std::vector<double> scratch(12 * c.n), lin(9 * c.neighbors.size());
+  lps::tangent_linearize(0, c.n, c.offsets.data(), c.neighbors.data(), c.x.data(), c.y.data(), c.volume.data(),
+                         c.damage.data(), c.m.data(), c.horizon.data(), kBulk, kShear, Cloud::omega, lin.data(),
+                         scratch.data());
   expect_matrix_free_matches(
       c, t,
       [&](const std::vector<double>& w, std::vector<double>& out) {
-        lps::tangent_apply(0, c.n, c.offsets.data(), c.neighbors.data(), c.x.data(), c.y.data(), c.volume.data(),
-                           c.damage.data(), c.m.data(), c.horizon.data(), kBulk, kShear, Cloud::omega, w.data(),
-                           out.data(), scratch.data());
+        lps::tangent_apply_linearized(0, c.n, c.offsets.data(), c.neighbors.data(), c.volume.data(), lin.data(), w.data(),
+                                      out.data());
       },
       [&](std::vector<double>& diag) {
         lps::tangent_diagonal(0, c.n, c.offsets.data(), c.neighbors.data(), c.x.data(), c.y.data(), c.volume.data(),

@@ -13,6 +13,7 @@
 //   c1_b = d w z kappa,  K_b = d^2 w alpha M_b M_b^T + (t_b / L) (I - M_b M_b^T).
 // So point i couples every pair among {i, j_1..j_n}: the rows of i and of each j_b get blocks for
 // every column in {i, j_1..j_n} (the neighbors-of-neighbors sparsity of state-based models).
+#include <algorithm>
 #include <cmath>
 
 namespace kerf::lps {
@@ -114,41 +115,6 @@ void tangent(int begin, int end, const int* offsets, const int* neighbors, const
   }
 }
 
-// Matrix-free: out += (d f / d y) w in O(bonds): per owned i,
-//   d theta = sum_b g_b . (w_j - w_i),  dF_b = c1_b M_b d theta + K_b (w_j - w_i),
-//   out_i += V_j dF_b,  out_j -= V_i dF_b.   `scratch`: 12 doubles per bond of the largest neighborhood.
-template <class Omega>
-void tangent_apply(int begin, int end, const int* offsets, const int* neighbors, const double* x, const double* y,
-                   const double* volume, const float* bond_damage, const double* m, const double* horizon, double bulk,
-                   double shear, const Omega& omega, const double* w, double* out, double* scratch) {
-  for (int i = begin; i < end; ++i) {
-    if (!(m[i] > 0.0)) continue;
-    const int first = offsets[i], n = offsets[i + 1] - first;
-    const int* nbr = neighbors + first;
-    const double theta = neighborhood_state(i, offsets, neighbors, x, y, volume, bond_damage, m, horizon, omega, scratch);
-    const double alpha = 15.0 * shear / m[i], kappa = 3.0 * bulk / m[i] - alpha / 3.0, vi = volume[i];
-    double dtheta = 0.0;
-    for (int b = 0; b < n; ++b) {
-      const double* s = scratch + 12 * b;
-      const int j = nbr[b];
-      for (int k = 0; k < 3; ++k) dtheta += s[8 + k] * (w[3 * j + k] - w[3 * i + k]);
-    }
-    for (int b = 0; b < n; ++b) {
-      const double* s = scratch + 12 * b;
-      const int j = nbr[b];
-      double K[3][3];
-      bond_local_block(s, theta, kappa, alpha, K);
-      const double c1 = s[4] * s[3] * s[0] * kappa;
-      const double dw[3] = {w[3 * j] - w[3 * i], w[3 * j + 1] - w[3 * i + 1], w[3 * j + 2] - w[3 * i + 2]};
-      for (int r = 0; r < 3; ++r) {
-        const double dF = c1 * s[5 + r] * dtheta + K[r][0] * dw[0] + K[r][1] * dw[1] + K[r][2] * dw[2];
-        out[3 * i + r] += volume[j] * dF;
-        out[3 * j + r] -= vi * dF;
-      }
-    }
-  }
-}
-
 // The 3 x 3 diagonal blocks of d f / d y (9 per point, row-major): point i's neighborhood adds
 // a (x) g_0 - sum_b V_j K_b to row i (a = sum_b V_j c1_b M_b, g_0 = -sum_b g_b) and
 // -V_i (c1_b M_b (x) g_b + K_b) to each row j_b.
@@ -182,6 +148,67 @@ void tangent_diagonal(int begin, int end, const int* offsets, const int* neighbo
     }
     for (int r = 0; r < 3; ++r)
       for (int k = 0; k < 3; ++k) di[3 * r + k] += a[r] * g0[k];
+  }
+}
+
+// Matrix-free products, out += (d f / d y) w in O(bonds): per owned i,
+//   d theta = sum_b g_b . (w_j - w_i),  dF_b = c1_b M_b d theta + K_b (w_j - w_i),
+//   out_i += V_j dF_b,  out_j -= V_i dF_b,
+// from the tangent frozen at the current state (a Krylov solve applies it many times): 9 doubles per
+// bond in `lin` (indexed by bond): M[3], g[3], c1, c2, t/L (0 for a zero-length bond). `scratch`:
+// 12 doubles per bond of the largest neighborhood.
+template <class Omega>
+void tangent_linearize(int begin, int end, const int* offsets, const int* neighbors, const double* x, const double* y,
+                       const double* volume, const float* bond_damage, const double* m, const double* horizon,
+                       double bulk, double shear, const Omega& omega, double* lin, double* scratch) {
+  for (int i = begin; i < end; ++i) {
+    const int first = offsets[i], n = offsets[i + 1] - first;
+    if (!(m[i] > 0.0)) {
+      std::fill(lin + 9 * static_cast<size_t>(first), lin + 9 * static_cast<size_t>(first + n), 0.0);
+      continue;
+    }
+    const double theta = neighborhood_state(i, offsets, neighbors, x, y, volume, bond_damage, m, horizon, omega, scratch);
+    const double alpha = 15.0 * shear / m[i], kappa = 3.0 * bulk / m[i] - alpha / 3.0;
+    for (int b = 0; b < n; ++b) {
+      const double* s = scratch + 12 * b;
+      double* l = lin + 9 * static_cast<size_t>(first + b);
+      const double z = s[0], L = s[1], e = s[2], w = s[3], d = s[4];
+      for (int k = 0; k < 3; ++k) l[k] = s[5 + k], l[3 + k] = s[8 + k];
+      l[6] = d * w * z * kappa;
+      l[7] = d * d * w * alpha;
+      l[8] = L > 0.0 ? d * (w * theta * kappa * z + d * w * alpha * e) / L : 0.0;
+      if (!(L > 0.0)) l[7] = 0.0;
+    }
+  }
+}
+
+// out += (d f / d y) w from the frozen tangent (tangent_linearize): the same sums as
+// tangent_apply without the geometry.
+inline void tangent_apply_linearized(int begin, int end, const int* offsets, const int* neighbors, const double* volume,
+                                     const double* lin, const double* w, double* out) {
+  for (int i = begin; i < end; ++i) {
+    const double vi = volume[i];
+    const double wi0 = w[3 * i], wi1 = w[3 * i + 1], wi2 = w[3 * i + 2];
+    double dtheta = 0.0;
+    for (int b = offsets[i]; b < offsets[i + 1]; ++b) {
+      const double* l = lin + 9 * static_cast<size_t>(b);
+      const int j = neighbors[b];
+      dtheta += l[3] * (w[3 * j] - wi0) + l[4] * (w[3 * j + 1] - wi1) + l[5] * (w[3 * j + 2] - wi2);
+    }
+    double oi0 = 0.0, oi1 = 0.0, oi2 = 0.0;
+    for (int b = offsets[i]; b < offsets[i + 1]; ++b) {
+      const double* l = lin + 9 * static_cast<size_t>(b);
+      const int j = neighbors[b];
+      const double d0 = w[3 * j] - wi0, d1 = w[3 * j + 1] - wi1, d2 = w[3 * j + 2] - wi2;
+      const double md = l[0] * d0 + l[1] * d1 + l[2] * d2;
+      // dF = c1 M dtheta + c2 M (M.dw) + (t/L)(dw - M (M.dw))
+      const double along = l[6] * dtheta + (l[7] - l[8]) * md;
+      const double f0 = along * l[0] + l[8] * d0, f1 = along * l[1] + l[8] * d1, f2 = along * l[2] + l[8] * d2;
+      const double vj = volume[j];
+      oi0 += vj * f0, oi1 += vj * f1, oi2 += vj * f2;
+      out[3 * j] -= vi * f0, out[3 * j + 1] -= vi * f1, out[3 * j + 2] -= vi * f2;
+    }
+    out[3 * i] += oi0, out[3 * i + 1] += oi1, out[3 * i + 2] += oi2;
   }
 }
 

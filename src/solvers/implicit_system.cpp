@@ -301,6 +301,7 @@ void ImplicitSystem::assemble(Scene& s, const char* prescribed, const double* di
     std::copy(prescribed, prescribed + n3, m.fixed.begin());
     for (int k = 0; k < n3; ++k) m.mass[k] = diagonal ? diagonal[k] : 0.0;
     std::vector<double> blocks(9 * static_cast<size_t>(s.dec.num_local), 0.0);
+    for (auto& b : s.blocks) b.material->linearize(s.context(b));
     for (auto& b : s.blocks) b.material->add_tangent_diagonal(s.context(b), blocks.data());
     if (s.halo) s.halo->sum_into_owners(blocks.data(), 9);
     const double* vol = s.fields.get(field::volume);
