@@ -99,7 +99,10 @@ ComponentSpec solver_list_spec() {
   s.optional_bool("Verbose", false, "accepted for Peridigm decks")
       .required_double("Initial Time", "s", "time at the start of this solver list")
       .required_double("Final Time", "s", "time at the end of this solver list")
-      .optional_bool("Initialize Predictor From Previous Solver", false, "accepted (explicit solvers need no predictor)");
+      .optional_bool("Initialize Predictor From Previous Solver", false, "accepted (explicit solvers need no predictor)")
+      .optional_string("Peridigm Preconditioner", "Full Tangent",
+                       "accepted for NOXQuasiStatic decks (Kerf preconditions with its own block Jacobi)",
+                       {"Full Tangent", "Block 3x3", "None"});
   for (const auto& n : Registry<Solver>::instance().names()) s.sublist(n, "the " + n + " integrator");
   for (const char* n : {"QuasiStatic", "NOXQuasiStatic", "Implicit", "ImplicitDiagonal"})
     if (!Registry<Solver>::instance().find(n)) s.sublist(n, std::string(n) + " (not supported yet)");

@@ -75,27 +75,7 @@ class QuasiStatic : public Solver {
   }
 
   QuasiStatic(const Teuchos::ParameterList& p, const std::string& path) : path_(path) {
-    load_steps_ = get_int(p, "Number of Load Steps", path);
-    const std::string times = get_string(p, "Time Steps", path);
-    if ((load_steps_ > 0) == !times.empty())
-      throw DeckError(path, "give exactly one of 'Number of Load Steps' and 'Time Steps'");
-    if (!times.empty()) {
-      std::istringstream is(times);
-      std::string w;
-      while (is >> w) {
-        try {
-          size_t used = 0;
-          time_list_.push_back(std::stod(w, &used));
-          if (used != w.size()) throw std::invalid_argument(w);
-        } catch (const std::exception&) {
-          throw DeckError(join_path(path, "Time Steps"), "'" + w + "' is not a number");
-        }
-      }
-      if (time_list_.size() < 2) throw DeckError(join_path(path, "Time Steps"), "needs at least two times");
-      for (size_t k = 1; k < time_list_.size(); ++k)
-        if (!(time_list_[k] > time_list_[k - 1]))
-          throw DeckError(join_path(path, "Time Steps"), "times must increase");
-    }
+    read_time_steps(p, path);
     absolute_ = get_double(p, "Absolute Tolerance", path);
     relative_ = get_double(p, "Relative Tolerance", path);
     max_iterations_ = get_int(p, "Maximum Solver Iterations", path);
@@ -144,7 +124,7 @@ class QuasiStatic : public Solver {
     ImplicitSystem system(s, linear_);
     const bool log = s.rank == 0 && !rc.quiet;
     if (log)
-      std::fprintf(stderr, "QuasiStatic: %zu load steps, %lld unknowns, %s (%.3f s)\n", times.size() - 1,
+      std::fprintf(stderr, "%s: %zu load steps, %lld unknowns, %s (%.3f s)\n", name_.c_str(), times.size() - 1,
                    system.global_rows(),
                    linear_.matrix_free ? "matrix-free tangent"
                                        : ("stiffness matrix with " + std::to_string(system.global_nonzeros()) + " nonzeros").c_str(),
@@ -226,14 +206,15 @@ class QuasiStatic : public Solver {
         ++cuts_this_step, ++cuts_total;
         if (cuts_this_step > max_cuts_per_step_ || cuts_total > max_cuts_total_) {
           s.set_current_position();
-          throw RunError("QuasiStatic (" + path_ + "): load step to time " + fmt(t) + " did not converge (tolerance " +
+          throw RunError(name_ + " (" + path_ + "): load step to time " + fmt(t) + " did not converge (tolerance " +
                          fmt(tolerance) + ") after " + std::to_string(cuts_this_step - 1) +
-                         " halvings of this step (" + std::to_string(cuts_total - 1) + " in all); residual (|r|_2 + 20 |r|_inf) per Newton iteration of each attempt: " + history +
+                         " halvings of this step (" + std::to_string(cuts_total - 1) + " in all); residual (" +
+                         (infinity_weight_ > 0 ? "|r|_2 + 20 |r|_inf" : "|r|_2") + ") per Newton iteration of each attempt: " + history +
                          ". The outputs hold the last converged load step (time " + fmt(t_prev) +
                          "). Try more load steps, a larger 'Maximum Solver Iterations' or 'Absolute Tolerance'.");
         }
         if (log)
-          std::fprintf(stderr, "QuasiStatic: load step to t = %s not converged (%s); halving it\n", fmt(t).c_str(), why.c_str());
+          std::fprintf(stderr, "%s: load step to t = %s not converged (%s); halving it\n", name_.c_str(), fmt(t).c_str(), why.c_str());
         times.insert(times.begin() + static_cast<long>(k), t_prev + 0.5 * dt);
         --k;
         continue;
@@ -251,7 +232,7 @@ class QuasiStatic : public Solver {
       const int global_step = rc.first_step + converged_steps;
       rc.write_outputs(global_step, t);
       if (log)
-        std::fprintf(stderr, "QuasiStatic: load step %d, t = %s: %d Newton iterations, %d linear iterations, residual %s (tolerance %s)\n",
+        std::fprintf(stderr, "%s: load step %d, t = %s: %d Newton iterations, %d linear iterations, residual %s (tolerance %s)\n", name_.c_str(),
                      global_step, fmt(t).c_str(), iterations, linear, fmt(measure).c_str(), fmt(tolerance).c_str());
       if (reduce_remaining_ && cuts_this_step > 0) {
         const double final_time = times.back();
@@ -274,13 +255,13 @@ class QuasiStatic : public Solver {
     rc.first_step += converged_steps;
     if (log)
       std::fprintf(stderr,
-                   "QuasiStatic: %d load steps, %lld Newton iterations, %lld linear iterations; stiffness assembly %.3f s, "
-                   "linear solves %.3f s\n",
+                   "%s: %d load steps, %lld Newton iterations, %lld linear iterations; stiffness assembly %.3f s, "
+                   "linear solves %.3f s\n", name_.c_str(),
                    converged_steps, rc.output_context.nonlinear_solver_iterations, linear_total, assemble_seconds_,
                    solve_seconds_);
   }
 
- private:
+ protected:
   std::vector<double> step_times(const RunControl& rc) const {
     if (!time_list_.empty()) return time_list_;
     std::vector<double> t{rc.initial_time};
@@ -296,9 +277,9 @@ class QuasiStatic : public Solver {
   }
 
   // r = V (f + b) at y = x + u + du, zero on prescribed DOFs; returns Peridigm's measure
-  // |r|_2 + 20 |r|_inf (infinite when not finite).
-  static double residual(Scene& s, RunControl& rc, double t, const std::vector<double>& du,
-                         const std::vector<char>& prescribed, std::vector<double>& r) {
+  // |r|_2 + 20 |r|_inf (QuasiStatic; NOX's plain |r|_2 for NOXQuasiStatic), infinite when not finite.
+  double residual(Scene& s, RunControl& rc, double t, const std::vector<double>& du, const std::vector<char>& prescribed,
+                  std::vector<double>& r) const {
     const int n3 = 3 * s.dec.num_owned;
     const double* x = s.fields.get(field::coordinates);
     const double* u = s.fields.get(field::displacement);
@@ -320,7 +301,7 @@ class QuasiStatic : public Solver {
     double total = 0.0, global_max = 0.0;
     MPI_Allreduce(&sums[0], &total, 1, MPI_DOUBLE, MPI_SUM, s.comm);
     MPI_Allreduce(&local_max, &global_max, 1, MPI_DOUBLE, MPI_MAX, s.comm);
-    const double m = std::sqrt(total) + 20.0 * global_max;
+    const double m = std::sqrt(total) + infinity_weight_ * global_max;
     return std::isfinite(m) ? m : INFINITY;
   }
 
@@ -344,10 +325,14 @@ class QuasiStatic : public Solver {
 
   // Backtracking on the Newton direction: the first of alpha = 1, 1/2, ..., 1/128 that lowers the
   // measure; when none does, the best tried. Leaves du, the fields and r at the chosen step.
-  static double line_search(Scene& s, RunControl& rc, double t, std::vector<double>& du, const std::vector<double>& dir,
-                            const std::vector<char>& prescribed, std::vector<double>& r, double current,
-                            std::vector<double>& trial) {
+  double line_search(Scene& s, RunControl& rc, double t, std::vector<double>& du, const std::vector<double>& dir,
+                     const std::vector<char>& prescribed, std::vector<double>& r, double current,
+                     std::vector<double>& trial) const {
     const size_t n = du.size();
+    if (full_step_) {
+      for (size_t q = 0; q < n; ++q) du[q] += dir[q];
+      return residual(s, rc, t, du, prescribed, r);
+    }
     double best = INFINITY, best_alpha = 1.0, alpha = 1.0, m = INFINITY;
     for (int k = 0; k < 8; ++k, alpha *= 0.5) {
       for (size_t q = 0; q < n; ++q) trial[q] = du[q] + alpha * dir[q];
@@ -372,10 +357,119 @@ class QuasiStatic : public Solver {
   bool verbose_ = false, reduce_remaining_ = false;
   int max_cuts_per_step_ = 4, max_cuts_total_ = 1000;
   double assemble_seconds_ = 0, solve_seconds_ = 0;  // rank 0's wall time, for the summary line
+
+ protected:
+  QuasiStatic() = default;
+  // Shared by both deck forms.
+  void read_time_steps(const Teuchos::ParameterList& p, const std::string& path);
+  std::string name_ = "QuasiStatic";
+  double infinity_weight_ = 20.0;  // Peridigm's QuasiStatic measure; 0 for NOX's |r|_2
+  bool full_step_ = false;         // NOX's "Full Step" line search
 };
 
+void QuasiStatic::read_time_steps(const Teuchos::ParameterList& p, const std::string& path) {
+    load_steps_ = get_int(p, "Number of Load Steps", path);
+    const std::string times = get_string(p, "Time Steps", path);
+    if ((load_steps_ > 0) == !times.empty())
+      throw DeckError(path, "give exactly one of 'Number of Load Steps' and 'Time Steps'");
+    if (!times.empty()) {
+      std::istringstream is(times);
+      std::string w;
+      while (is >> w) {
+        try {
+          size_t used = 0;
+          time_list_.push_back(std::stod(w, &used));
+          if (used != w.size()) throw std::invalid_argument(w);
+        } catch (const std::exception&) {
+          throw DeckError(join_path(path, "Time Steps"), "'" + w + "' is not a number");
+        }
+      }
+      if (time_list_.size() < 2) throw DeckError(join_path(path, "Time Steps"), "needs at least two times");
+      for (size_t k = 1; k < time_list_.size(); ++k)
+        if (!(time_list_[k] > time_list_[k - 1]))
+          throw DeckError(join_path(path, "Time Steps"), "times must increase");
+    }
+}
+
+// `NOXQuasiStatic`: Peridigm's deck form for its NOX-driven quasi-statics, solved by the same
+// Newton-Krylov load stepping as QuasiStatic (Kerf does not call NOX). What the deck's NOX lists
+// choose maps onto it: NOX's convergence test (|r|_2 against the absolute tolerance, or the
+// relative one times the reactions' norm), Newton directions, the matrix-free or assembled
+// Jacobian, a backtracking or full-step line search; NOX options without a Kerf counterpart
+// (nonlinear CG, trust regions, other line searches) are refused.
+class NoxQuasiStatic : public QuasiStatic {
+ public:
+  static ComponentSpec spec() {
+    return ComponentSpec("NOXQuasiStatic", "Peridigm's NOX quasi-static deck form, solved by Kerf's Newton-Krylov load stepping")
+        .optional_string("Nonlinear Solver", "Line Search Based", "NOX solver: only Line Search Based", {"Line Search Based"})
+        .optional_int("Number of Load Steps", 0, "equal load steps from Initial to Final Time (or give Time Steps)")
+        .optional_string("Time Steps", "", "the times of the load steps, space-separated, starting at Initial Time")
+        .optional_int("Max Solver Iterations", 50, "Newton iterations per load step attempt", 1)
+        .optional_double("Absolute Tolerance", 0.0, "N", "convergence when |r|_2 <= this; 0: use Relative Tolerance", 0.0)
+        .optional_double("Relative Tolerance", 1e-6, "", "without Absolute Tolerance: this times the norm of the reactions",
+                         0.0, true)
+        .optional_int("Max Age Of Prec", 1, "accepted (Kerf's block-Jacobi preconditioner is rebuilt every Newton iteration)")
+        .optional_bool("Verbose", false, "log every Newton iteration's residual")
+        .sublist("Direction", "Method: Newton, with Newton/Linear Solver (Jacobian Operator, Preconditioner, Max Iterations, Tolerance)")
+        .sublist("Line Search", "Method: Polynomial or Backtrack (Kerf's backtracking), or Full Step");
+  }
+
+  NoxQuasiStatic(const Teuchos::ParameterList& p, const std::string& path) {
+    path_ = path;
+    name_ = "NOXQuasiStatic";
+    infinity_weight_ = 0.0;  // NOX's NormF: the unscaled 2-norm
+    read_time_steps(p, path);
+    max_iterations_ = get_int(p, "Max Solver Iterations", path);
+    absolute_ = get_double(p, "Absolute Tolerance", path);
+    relative_ = get_double(p, "Relative Tolerance", path);
+    verbose_ = get_bool(p, "Verbose", path);
+    read_direction(p, path);
+    read_line_search(p, path);
+  }
+
+ private:
+  void read_direction(const Teuchos::ParameterList& p, const std::string& path) {
+    if (!p.isSublist("Direction")) return;
+    const std::string dpath = join_path(path, "Direction");
+    Teuchos::ParameterList d = p.sublist("Direction");
+    ComponentSpec("Direction", "NOX direction")
+        .optional_string("Method", "Newton", "only Newton", {"Newton"})
+        .sublist("Newton", "Linear Solver")
+        .check(d, dpath);
+    if (!d.isSublist("Newton")) return;
+    const std::string npath = join_path(dpath, "Newton");
+    Teuchos::ParameterList n = d.sublist("Newton");
+    ComponentSpec("Newton", "NOX Newton direction").sublist("Linear Solver", "the linear solves").check(n, npath);
+    if (!n.isSublist("Linear Solver")) return;
+    const std::string lpath = join_path(npath, "Linear Solver");
+    Teuchos::ParameterList l = n.sublist("Linear Solver");
+    ComponentSpec("Linear Solver", "NOX linear solver")
+        .optional_string("Jacobian Operator", "Matrix-Free", "Matrix-Free: Kerf's matrix-free tangent; Derivative: the assembled one",
+                         {"Matrix-Free", "Derivative"})
+        .optional_string("Preconditioner", "None", "None, or User Defined / AztecOO: Kerf's Jacobi",
+                         {"None", "User Defined", "AztecOO"})
+        .optional_int("Max Iterations", 0, "linear iterations per solve; 0: the number of unknowns")
+        .optional_double("Tolerance", 1e-8, "", "relative residual of each linear solve (Kerf's default)", 0.0, true)
+        .check(l, lpath);
+    linear_.matrix_free = get_string(l, "Jacobian Operator", lpath) == "Matrix-Free";
+    linear_.preconditioner = get_string(l, "Preconditioner", lpath) == "None" ? "None" : "Jacobi";
+    linear_.max_iterations = get_int(l, "Max Iterations", lpath);
+    linear_.tolerance = get_double(l, "Tolerance", lpath);
+  }
+  void read_line_search(const Teuchos::ParameterList& p, const std::string& path) {
+    if (!p.isSublist("Line Search")) return;
+    const std::string lpath = join_path(path, "Line Search");
+    Teuchos::ParameterList l = p.sublist("Line Search");
+    ComponentSpec("Line Search", "NOX line search")
+        .optional_string("Method", "Full Step", "Polynomial or Backtrack: Kerf's backtracking; Full Step",
+                         {"Polynomial", "Backtrack", "Full Step"})
+        .check(l, lpath);
+    full_step_ = get_string(l, "Method", lpath) == "Full Step";
+  }
+};
 }  // namespace
 
 KERF_REGISTER(Solver, "QuasiStatic", QuasiStatic)
+KERF_REGISTER(Solver, "NOXQuasiStatic", NoxQuasiStatic)
 
 }  // namespace kerf
