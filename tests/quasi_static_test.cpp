@@ -182,4 +182,28 @@ TEST(QuasiStatic, AssembledAndMatrixFreeTangentsAgree) {
   EXPECT_NEAR(results[0][3], 0.001, 1e-15);  // the pulled end
 }
 
+// Peridigm's "Switch to Verlet": past the halving limits the run goes on explicitly from the last
+// converged load step to the final time instead of stopping.
+TEST(QuasiStatic, SwitchToVerletGoesOnFromTheLastConvergedStep) {
+  TempDir dir;
+  std::string deck = replace_once(kDeck, "TOLERANCE", "1.0e-30");
+  deck = replace_once(deck, "value=\"0 1 2\"", "value=\"0 1.0e-5 2.0e-5\"");
+  deck = replace_once(deck, "value=\"2.0\"", "value=\"2.0e-5\"");
+  deck = replace_once(deck, "if(t&lt;1.5){value=0.0;} else{value=0.001;}", "if(t&lt;1.5e-5){value=0.0;} else{value=1.0e-6;}");
+  deck = replace_once(deck, "<Parameter name=\"Maximum total load step reductions\" type=\"int\" value=\"2\"/>",
+                      "<Parameter name=\"Maximum total load step reductions\" type=\"int\" value=\"2\"/>"
+                      "<ParameterList name=\"Switch to Verlet\"><Parameter name=\"Safety Factor\" type=\"double\" value=\"0.5\"/></ParameterList>");
+  kerf_test::write_file(dir.file("bar.xml"), deck);
+  const auto r = run_kerf({"bar.xml"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("switching to Verlet from t = 1.25e-05"), std::string::npos) << r.err;
+  const Records rec = read_records(dir.file("bar.e"));
+  ASSERT_GT(rec.times.size(), 4u);
+  EXPECT_DOUBLE_EQ(rec.times[1], 1.0e-5);
+  EXPECT_DOUBLE_EQ(rec.times[2], 1.25e-5);
+  for (size_t k = 1; k < rec.times.size(); ++k) EXPECT_GT(rec.times[k], rec.times[k - 1]);
+  EXPECT_LE(rec.times.back(), 2.0e-5);
+  EXPECT_GT(rec.times.back(), 1.9e-5);
+}
+
 }  // namespace

@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cmath>
 #include <iterator>
+#include <memory>
 #include <sstream>
 
 namespace kerf {
@@ -41,7 +42,7 @@ ComponentSpec adaptive_spec() {
       .required_int("Maximum total load step reductions", "halvings allowed over the whole solver list")
       .optional_bool("Reduce all remaining load steps", false, "after a halving, the remaining steps use the reduced increment")
       .optional_bool("Adaptive output frequency", false, "not supported when true")
-      .sublist("Switch to Verlet", "not supported");
+      .sublist("Switch to Verlet", "past the limits, go on with Verlet (its parameters; Output Frequency not supported)");
 }
 
 class QuasiStatic : public Solver {
@@ -105,7 +106,15 @@ class QuasiStatic : public Solver {
       reduce_remaining_ = get_bool(a, "Reduce all remaining load steps", apath);
       if (get_bool(a, "Adaptive output frequency", apath))
         throw NotSupported(join_path(apath, "Adaptive output frequency"), "true");
-      if (a.isSublist("Switch to Verlet")) throw NotSupported(join_path(apath, "Switch to Verlet"), "(list)");
+      if (a.isSublist("Switch to Verlet")) {
+        const std::string vpath = join_path(apath, "Switch to Verlet");
+        Teuchos::ParameterList v = a.sublist("Switch to Verlet");
+        if (v.isParameter("Output Frequency"))
+          throw NotSupported(join_path(vpath, "Output Frequency"), "(value)", "the output lists keep their frequency");
+        const auto* verlet = Registry<Solver>::instance().find("Verlet");
+        verlet->spec().check(v, vpath);
+        switch_to_verlet_ = verlet->make(v, vpath);
+      }
     }
   }
 
@@ -206,6 +215,23 @@ class QuasiStatic : public Solver {
         ++cuts_this_step, ++cuts_total;
         if (cuts_this_step > max_cuts_per_step_ || cuts_total > max_cuts_total_) {
           s.set_current_position();
+          if (switch_to_verlet_) {
+            // Peridigm's switch: explicit dynamics from the last converged step to the final
+            // time, starting from its state and its rate.
+            if (log)
+              std::fprintf(stderr, "%s: load step to t = %s not converged after %d halvings; switching to Verlet from t = %s\n",
+                           name_.c_str(), fmt(t).c_str(), cuts_this_step - 1, fmt(t_prev).c_str());
+            std::copy(rate.begin(), rate.end(), v);
+            timed_force(s, rc);
+            s.compute_acceleration(t_prev);
+            rc.steps_taken += converged_steps;
+            rc.first_step += converged_steps;
+            rc.initial_time = t_prev;
+            rc.final_time = times.back();
+            rc.first_solver = false;
+            switch_to_verlet_->run(s, rc);
+            return;
+          }
           throw RunError(name_ + " (" + path_ + "): load step to time " + fmt(t) + " did not converge (tolerance " +
                          fmt(tolerance) + ") after " + std::to_string(cuts_this_step - 1) +
                          " halvings of this step (" + std::to_string(cuts_total - 1) + " in all); residual (" +
@@ -356,6 +382,7 @@ class QuasiStatic : public Solver {
   LinearSolverOptions linear_;
   bool verbose_ = false, reduce_remaining_ = false;
   int max_cuts_per_step_ = 4, max_cuts_total_ = 1000;
+  std::unique_ptr<Solver> switch_to_verlet_;  // Adaptive Load-Stepping/Switch to Verlet
   double assemble_seconds_ = 0, solve_seconds_ = 0;  // rank 0's wall time, for the summary line
 
  protected:
