@@ -206,4 +206,35 @@ TEST(QuasiStatic, SwitchToVerletGoesOnFromTheLastConvergedStep) {
   EXPECT_GT(rec.times.back(), 1.9e-5);
 }
 
+// Bad QuasiStatic lists stop before anything runs (exit 2), naming the deck path.
+TEST(QuasiStatic, BadListsAreDeckErrors) {
+  const std::string ok = replace_once(kDeck, "TOLERANCE", "1.0e-3");
+  const struct {
+    const char *from, *to, *expect;
+  } cases[] = {
+      {"<Parameter name=\"Time Steps\" type=\"string\" value=\"0 1 2\"/>",
+       "<Parameter name=\"Time Steps\" type=\"string\" value=\"0 1 x\"/>",
+       "Solver/QuasiStatic/Time Steps: 'x' is not a number"},
+      {"<Parameter name=\"Time Steps\" type=\"string\" value=\"0 1 2\"/>",
+       "<Parameter name=\"Time Steps\" type=\"string\" value=\"0 1 2\"/><Parameter name=\"Number of Load Steps\" type=\"int\" value=\"2\"/>",
+       "Solver/QuasiStatic: give exactly one of 'Number of Load Steps' and 'Time Steps'"},
+      {"<Parameter name=\"Maximum Solver Iterations\"", "<Parameter name=\"Maximum Solver Iteration\"",
+       "did you mean 'Maximum Solver Iterations'"},
+      {"<Parameter name=\"Maximum Solver Iterations\" type=\"int\" value=\"3\"/>",
+       "<Parameter name=\"Maximum Solver Iterations\" type=\"int\" value=\"3\"/><Parameter name=\"Kerf Preconditioner\" type=\"string\" value=\"RILUK\"/>",
+       "Solver/QuasiStatic/Kerf Preconditioner: RILUK needs the assembled tangent"},
+      {"<Parameter name=\"Maximum total load step reductions\" type=\"int\" value=\"2\"/>",
+       "<Parameter name=\"Maximum total load step reductions\" type=\"int\" value=\"2\"/><Parameter name=\"Adaptive output frequency\" type=\"bool\" value=\"true\"/>",
+       "not supported: Solver/QuasiStatic/Adaptive Load-Stepping/Adaptive output frequency = true"},
+  };
+  for (const auto& c : cases) {
+    TempDir dir;
+    kerf_test::write_file(dir.file("bar.xml"), replace_once(ok, c.from, c.to));
+    const auto r = run_kerf({"bar.xml"}, dir.path());
+    EXPECT_EQ(r.exit_code, 2) << c.expect << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << r.err;
+    EXPECT_FALSE(kerf_test::file_exists(dir.file("bar.e")));
+  }
+}
+
 }  // namespace
