@@ -214,10 +214,20 @@ LinearSolveResult solve_with(ImplicitSystem::Impl& m, const std::string& precond
       type = "RELAXATION";
       pp.set("relaxation: type", "Jacobi");
     }
-    prec = Ifpack2::Factory::create<RowMatrix>(type, m.matrix);
-    prec->setParameters(pp);
-    prec->initialize();
-    prec->compute();
+    // A factorization can fail on one rank only (a zero pivot of its local block): the ranks
+    // agree on the outcome before anyone enters the Krylov solve's collectives.
+    std::string failure;
+    try {
+      prec = Ifpack2::Factory::create<RowMatrix>(type, m.matrix);
+      prec->setParameters(pp);
+      prec->initialize();
+      prec->compute();
+    } catch (const std::exception& e) {
+      failure = e.what();
+    }
+    int mine = failure.empty() ? 0 : 1, any = 0;
+    MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, m.scene->comm);
+    if (any) throw std::runtime_error(failure.empty() ? preconditioner + " failed on another rank" : failure);
     problem->setLeftPrec(prec);
   }
   if (!problem->setProblem()) throw RunError("the linear system of the implicit solver could not be set up");
