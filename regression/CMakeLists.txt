@@ -80,16 +80,21 @@ foreach(dir ${KERF_CASE_DIRS})
 endforeach()
 
 # Parallel consistency: each deck in consistency/ run serially and with 2 and 3 ranks must agree
-# to round-off (consistency/consistency.comp).
+# to round-off (consistency/consistency.comp, or the deck's own NAME.comp).
 file(GLOB KERF_CONSISTENCY_DECKS ${CMAKE_CURRENT_SOURCE_DIR}/consistency/*.yaml ${CMAKE_CURRENT_SOURCE_DIR}/consistency/*.xml)
 foreach(deck ${KERF_CONSISTENCY_DECKS})
   get_filename_component(name ${deck} NAME_WE)
+  # A deck's own NAME.comp, when it has one, replaces consistency.comp.
+  set(comp ${CMAKE_CURRENT_SOURCE_DIR}/consistency/consistency.comp)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/consistency/${name}.comp)
+    set(comp ${CMAKE_CURRENT_SOURCE_DIR}/consistency/${name}.comp)
+  endif()
   foreach(np 2 3)
     set(test regression.consistency.${name}.np${np})
     add_test(NAME ${test}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_consistency.sh $<TARGET_FILE:kerf> $<TARGET_FILE:kerf-diff>
                      ${KERF_MPIEXEC} ${np} ${CMAKE_CURRENT_BINARY_DIR}/runs/consistency/${name}/np${np} ${deck}
-                     ${name}.e ${CMAKE_CURRENT_SOURCE_DIR}/consistency/consistency.comp)
+                     ${name}.e ${comp})
     set_tests_properties(${test} PROPERTIES LABELS "regression" PROCESSORS ${np} TIMEOUT 600)
   endforeach()
 endforeach()
