@@ -181,6 +181,7 @@ class QuasiStatic : public Solver {
       std::ostringstream attempt;
       attempt << "[" << fmt(t_prev) << " -> " << fmt(t) << "] " << fmt(measure);
       int iterations = 0, linear = 0;
+      std::vector<double> measures{measure};
       bool failed = false;
       std::string why;
       while (measure > tolerance && iterations < max_iterations_) {
@@ -203,12 +204,13 @@ class QuasiStatic : public Solver {
           if (prescribed[q]) dir[q] = 0.0;
         measure = line_search(s, rc, t, du, dir, prescribed, r, measure, trial);
         attempt << ", " << fmt(measure);
+        measures.push_back(measure);
         if (verbose_ && log) std::fprintf(stderr, "  iteration %d: residual %s\n", iterations, fmt(measure).c_str());
       }
       rc.output_context.nonlinear_solver_iterations += iterations;
       linear_total += linear;
       if (failed || !(measure <= tolerance)) {
-        if (why.empty()) why = "not converged in " + std::to_string(iterations) + " Newton iterations";
+        if (why.empty()) why = "not converged in " + std::to_string(iterations) + " Newton iterations" + stall_hint(measures);
         history += (history.empty() ? "" : "; ") + attempt.str() + " (" + why + ")";
         // Back to the last converged state.
         if (has_damage_field) std::copy(saved_damage.begin(), saved_damage.end(), s.fields.bond(field::bond_damage));
@@ -294,6 +296,16 @@ class QuasiStatic : public Solver {
     // Peridigm: t_k = t0 + k (t_final - t0) / N.
     for (int k = 1; k <= load_steps_; ++k) t.push_back(rc.initial_time + k * (rc.final_time - rc.initial_time) / load_steps_);
     return t;
+  }
+
+  // Newton that stalls (the last three residuals within a factor of 2) far from its quadratic
+  // descent is usually at the round-off of the force sums: say so.
+  static std::string stall_hint(const std::vector<double>& m) {
+    const size_t n = m.size();
+    if (n < 4) return "";
+    const double hi = std::max({m[n - 1], m[n - 2], m[n - 3]}), lo = std::min({m[n - 1], m[n - 2], m[n - 3]});
+    if (!(hi < 2.0 * lo) || !(m[0] > 1e3 * hi)) return "";
+    return "; the residual stalls near " + fmt(lo) + ", likely the round-off of the force sums: the tolerance may be too small";
   }
 
   static void timed_force(Scene& s, RunControl& rc) {
