@@ -143,7 +143,7 @@ class QuasiStatic : public Solver {
     std::fill(v, v + n3, 0.0);
     if (rc.first_solver) {
       for (auto& c : s.conditions) c->apply_initial(bc, times.front());
-      std::fill(v, v + n3, 0.0);
+      std::fill(v, v + n3, 0.0);  // initial velocities too: a static solve has none
       s.set_current_position();
       timed_force(s, rc);
       s.compute_acceleration(times.front());
