@@ -211,7 +211,7 @@ void expect_matrix_free_matches(const Cloud& c, DenseSink& t, Apply apply, Diago
 TEST(Tangent, LpsMatrixFreeMatchesTheDenseTangent) {
   Cloud c;
   auto t = lps_tangent(c);
-  std::vector<double> scratch(12 * c.n), lin(9 * c.neighbors.size());
+  std::vector<double> scratch(12 * c.n), lin(lps::kLinearized * c.neighbors.size());
   lps::tangent_linearize(0, c.n, c.offsets.data(), c.neighbors.data(), c.x.data(), c.y.data(), c.volume.data(),
                          c.damage.data(), c.m.data(), c.horizon.data(), kBulk, kShear, Cloud::omega, lin.data(),
                          scratch.data());
@@ -219,7 +219,7 @@ TEST(Tangent, LpsMatrixFreeMatchesTheDenseTangent) {
       c, t,
       [&](const std::vector<double>& w, std::vector<double>& out) {
         lps::tangent_apply_linearized(0, c.n, c.offsets.data(), c.neighbors.data(), c.volume.data(), lin.data(), w.data(),
-                                      out.data());
+                                      out.data(), scratch.data());
       },
       [&](std::vector<double>& diag) {
         lps::tangent_diagonal(0, c.n, c.offsets.data(), c.neighbors.data(), c.x.data(), c.y.data(), c.volume.data(),

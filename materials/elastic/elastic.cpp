@@ -87,7 +87,8 @@ class Elastic : public Material {
     FieldStore& f = *b.fields;
     const float* damage = f.has_bond_field(field::bond_damage) ? f.bond(field::bond_damage) : nullptr;
     reserve_tangent_scratch(b);
-    linearized_.resize(9 * static_cast<size_t>(b.offsets[b.num_owned]));  // indexed by bond: all blocks share it
+    // Indexed by bond: the blocks this material serves share it.
+    linearized_.resize(lps::kLinearized * static_cast<size_t>(b.offsets[b.num_owned]));
     with_influence_function(b, [&](const auto& omega) {
       lps::tangent_linearize(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates),
                              f.get(field::current_position), f.get(field::volume), damage, f.get(kWeightedVolume),
@@ -95,8 +96,9 @@ class Elastic : public Material {
     });
   }
   void apply_tangent(const BlockContext& b, const double* w, double* out) override {
+    reserve_tangent_scratch(b);
     lps::tangent_apply_linearized(b.begin, b.end, b.offsets, b.neighbors, b.fields->get(field::volume), linearized_.data(),
-                                  w, out);
+                                  w, out, tangent_scratch_.data());
   }
   void add_tangent_diagonal(const BlockContext& b, double* diagonal) override {
     FieldStore& f = *b.fields;
@@ -125,7 +127,7 @@ class Elastic : public Material {
   std::vector<double> scratch_;  // per-bond geometry of one neighborhood (see lps_kernels.hpp)
   std::vector<double> tangent_scratch_;  // one neighborhood's dense tangent rows (lps_tangent.hpp)
   std::vector<int> tangent_cols_;
-  std::vector<double> linearized_;  // the frozen tangent, 9 per bond (lps::tangent_linearize)
+  std::vector<double> linearized_;  // the frozen tangent, lps::kLinearized per bond (lps::tangent_linearize)
 };
 
 }  // namespace

@@ -154,56 +154,65 @@ void tangent_diagonal(int begin, int end, const int* offsets, const int* neighbo
 // Matrix-free products, out += (d f / d y) w in O(bonds): per owned i,
 //   d theta = sum_b g_b . (w_j - w_i),  dF_b = c1_b M_b d theta + K_b (w_j - w_i),
 //   out_i += V_j dF_b,  out_j -= V_i dF_b,
-// from the tangent frozen at the current state (a Krylov solve applies it many times): 9 doubles per
-// bond in `lin` (indexed by bond): M[3], g[3], c1, c2, t/L (0 for a zero-length bond). `scratch`:
-// 12 doubles per bond of the largest neighborhood.
+// from the tangent frozen at the current state (a Krylov solve applies it many times): 7 doubles
+// per bond in `lin` (indexed by bond): M[3], |g| = 3 w d z V_j / m (g = |g| M), c1, c2 - t/L, t/L
+// (the last two 0 for a zero-length bond). `scratch`: 12 doubles per bond of the largest
+// neighborhood.
+constexpr int kLinearized = 7;
+
 template <class Omega>
 void tangent_linearize(int begin, int end, const int* offsets, const int* neighbors, const double* x, const double* y,
                        const double* volume, const float* bond_damage, const double* m, const double* horizon,
                        double bulk, double shear, const Omega& omega, double* lin, double* scratch) {
   for (int i = begin; i < end; ++i) {
     const int first = offsets[i], n = offsets[i + 1] - first;
+    double* li = lin + kLinearized * static_cast<size_t>(first);
     if (!(m[i] > 0.0)) {
-      std::fill(lin + 9 * static_cast<size_t>(first), lin + 9 * static_cast<size_t>(first + n), 0.0);
+      std::fill(li, li + kLinearized * static_cast<size_t>(n), 0.0);
       continue;
     }
     const double theta = neighborhood_state(i, offsets, neighbors, x, y, volume, bond_damage, m, horizon, omega, scratch);
     const double alpha = 15.0 * shear / m[i], kappa = 3.0 * bulk / m[i] - alpha / 3.0;
     for (int b = 0; b < n; ++b) {
       const double* s = scratch + 12 * b;
-      double* l = lin + 9 * static_cast<size_t>(first + b);
+      double* l = li + kLinearized * b;
       const double z = s[0], L = s[1], e = s[2], w = s[3], d = s[4];
-      for (int k = 0; k < 3; ++k) l[k] = s[5 + k], l[3 + k] = s[8 + k];
-      l[6] = d * w * z * kappa;
-      l[7] = d * d * w * alpha;
-      l[8] = L > 0.0 ? d * (w * theta * kappa * z + d * w * alpha * e) / L : 0.0;
-      if (!(L > 0.0)) l[7] = 0.0;
+      l[0] = s[5], l[1] = s[6], l[2] = s[7];
+      l[3] = 3.0 * w * d * z * volume[neighbors[first + b]] / m[i];
+      l[4] = d * w * z * kappa;
+      const double tl = L > 0.0 ? d * (w * theta * kappa * z + d * w * alpha * e) / L : 0.0;
+      l[5] = L > 0.0 ? d * d * w * alpha - tl : 0.0;
+      l[6] = tl;
     }
   }
 }
 
-// out += (d f / d y) w from the frozen tangent (tangent_linearize): the same sums as
-// tangent_apply without the geometry.
+// out += (d f / d y) w from the frozen tangent (tangent_linearize). `scratch`: one double per
+// bond of the largest neighborhood (M . (w_j - w_i), used by both passes).
 inline void tangent_apply_linearized(int begin, int end, const int* offsets, const int* neighbors, const double* volume,
-                                     const double* lin, const double* w, double* out) {
+                                     const double* lin, const double* w, double* out, double* scratch) {
   for (int i = begin; i < end; ++i) {
     const double vi = volume[i];
     const double wi0 = w[3 * i], wi1 = w[3 * i + 1], wi2 = w[3 * i + 2];
+    const int first = offsets[i], n = offsets[i + 1] - first;
+    const double* li = lin + kLinearized * static_cast<size_t>(first);
+    const int* nbr = neighbors + first;
     double dtheta = 0.0;
-    for (int b = offsets[i]; b < offsets[i + 1]; ++b) {
-      const double* l = lin + 9 * static_cast<size_t>(b);
-      const int j = neighbors[b];
-      dtheta += l[3] * (w[3 * j] - wi0) + l[4] * (w[3 * j + 1] - wi1) + l[5] * (w[3 * j + 2] - wi2);
+    for (int b = 0; b < n; ++b) {
+      const double* l = li + kLinearized * b;
+      const int j = nbr[b];
+      const double md = l[0] * (w[3 * j] - wi0) + l[1] * (w[3 * j + 1] - wi1) + l[2] * (w[3 * j + 2] - wi2);
+      scratch[b] = md;
+      dtheta += l[3] * md;
     }
     double oi0 = 0.0, oi1 = 0.0, oi2 = 0.0;
-    for (int b = offsets[i]; b < offsets[i + 1]; ++b) {
-      const double* l = lin + 9 * static_cast<size_t>(b);
-      const int j = neighbors[b];
+    for (int b = 0; b < n; ++b) {
+      const double* l = li + kLinearized * b;
+      const int j = nbr[b];
       const double d0 = w[3 * j] - wi0, d1 = w[3 * j + 1] - wi1, d2 = w[3 * j + 2] - wi2;
-      const double md = l[0] * d0 + l[1] * d1 + l[2] * d2;
       // dF = c1 M dtheta + c2 M (M.dw) + (t/L)(dw - M (M.dw))
-      const double along = l[6] * dtheta + (l[7] - l[8]) * md;
-      const double f0 = along * l[0] + l[8] * d0, f1 = along * l[1] + l[8] * d1, f2 = along * l[2] + l[8] * d2;
+      const double along = l[4] * dtheta + l[5] * scratch[b];
+      const double f0 = along * l[0] + l[6] * d0, f1 = along * l[1] + l[6] * d1, f2 = along * l[2] + l[6] * d2;
       const double vj = volume[j];
       oi0 += vj * f0, oi1 += vj * f1, oi2 += vj * f2;
       out[3 * j] -= vi * f0, out[3 * j + 1] -= vi * f1, out[3 * j + 2] -= vi * f2;
