@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace kerf {
 
@@ -184,6 +185,15 @@ class BlockJacobi : public OP {
  private:
   const ImplicitSystem::Impl& m_;
 };
+
+// The gist of a Trilinos exception: its last non-empty line (the first is a source location).
+std::string gist(const std::string& text) {
+  std::istringstream is(text);
+  std::string line, last;
+  while (std::getline(is, line))
+    if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
+  return last.substr(0, 200);
+}
 
 // Inverse of a 3 x 3 matrix (row-major) by cofactors; false when singular.
 bool invert3(const double* a, double* inv) {
@@ -381,7 +391,7 @@ LinearSolveResult ImplicitSystem::solve(const double* rhs, double* x) {
       m.options.preconditioner = p;  // later solves of this run start from the one that worked
       break;
     }
-    notes += (notes.empty() ? "" : "; ") + p + ": " + (result.message.empty() ? "not converged" : result.message);
+    notes += (notes.empty() ? "" : "; ") + p + ": " + (result.message.empty() ? "not converged" : gist(result.message));
   }
   if (!result.converged) result.message = notes;
   auto sv = sol->getData(0);

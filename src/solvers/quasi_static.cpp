@@ -29,12 +29,6 @@ std::string fmt(double v) {
   return os.str();
 }
 
-std::string first_line(const std::string& text) {
-  const size_t end = text.find_first_not_of("\n\r ") == std::string::npos ? 0 : text.find_first_not_of("\n\r ");
-  std::string t = text.substr(end);
-  return t.substr(0, std::min(t.find('\n'), static_cast<size_t>(200)));
-}
-
 // Peridigm's "Adaptive Load-Stepping" list: how often a load step may be halved.
 ComponentSpec adaptive_spec() {
   return ComponentSpec("Adaptive Load-Stepping", "halving of load steps that do not converge")
@@ -197,7 +191,7 @@ class QuasiStatic : public Solver {
         if (!lin.converged) {
           failed = true;
           why = "the linear solve did not converge in " + std::to_string(lin.iterations) + " iterations" +
-                (lin.message.empty() ? "" : ": " + first_line(lin.message));
+                (lin.message.empty() ? "" : ": " + lin.message);
           break;
         }
         for (int q = 0; q < n3; ++q)
