@@ -6,7 +6,7 @@
 // increment), converged when |R|_2 <= Absolute Tolerance (Peridigm's test). The Newton matrix is
 // V rho / (beta dt^2) + K with the stiffness K = -d(V f)/du of implicit_system.hpp.
 #include "core/errors.hpp"
-#include "core/interrupt.hpp"
+#include "solvers/implicit_support.hpp"
 #include "solvers/implicit_system.hpp"
 #include "solvers/solver.hpp"
 
@@ -17,13 +17,6 @@
 namespace kerf {
 
 namespace {
-
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
 
 class Implicit : public Solver {
  public:
@@ -81,7 +74,7 @@ class Implicit : public Solver {
       std::fill(a, a + n3, 0.0);
     }
     if (log)
-      std::fprintf(stderr, "Implicit: dt = %s s, %lld steps, %lld unknowns, %s\n", fmt(dt).c_str(), nsteps,
+      std::fprintf(stderr, "Implicit: dt = %s s, %lld steps, %lld unknowns, %s\n", fmt6(dt).c_str(), nsteps,
                    system.global_rows(), linear_.matrix_free ? "matrix-free tangent" : "assembled stiffness matrix");
     std::vector<double> u2(n3), v2(n3), R(n3), rhs(n3), d(n3), mass(n3), du(n3);
     std::vector<char> prescribed(n3);
@@ -99,7 +92,7 @@ class Implicit : public Solver {
       for (int q = 0; q < n3; ++q) u[q] = prescribed[q] ? u[q] + du[q] : u2[q];
       double norm = residual(s, rc, t_new, u2, v2, prescribed, R);
       std::ostringstream history;
-      history << fmt(norm);
+      history << fmt6(norm);
       int iterations = 0;
       // Peridigm's loop: while |R| > tol and iterations <= maximum.
       while (norm > tolerance_ && iterations <= max_iterations_) {
@@ -110,17 +103,17 @@ class Implicit : public Solver {
         ++iterations;
         if (!lin.converged)
           throw RunError("Implicit (" + path_ + "): the linear solve of step " + std::to_string(step) + " (time " +
-                         fmt(t_new) + ") did not converge: " + lin.message + ". The outputs hold the steps before it.");
+                         fmt6(t_new) + ") did not converge: " + lin.message + ". The outputs hold the steps before it.");
         for (int q = 0; q < n3; ++q)
           if (!prescribed[q]) u[q] += d[q];
         norm = residual(s, rc, t_new, u2, v2, prescribed, R);
-        history << ", " << fmt(norm);
-        if (verbose_ && log) std::fprintf(stderr, "  iteration %d: residual %s\n", iterations, fmt(norm).c_str());
+        history << ", " << fmt6(norm);
+        if (verbose_ && log) std::fprintf(stderr, "  iteration %d: residual %s\n", iterations, fmt6(norm).c_str());
       }
       rc.output_context.nonlinear_solver_iterations += iterations;
       if (!(norm <= tolerance_))
-        throw RunError("Implicit (" + path_ + "): step " + std::to_string(step) + " (time " + fmt(t_new) +
-                       ") did not converge (tolerance " + fmt(tolerance_) + "); residual per Newton iteration: " +
+        throw RunError("Implicit (" + path_ + "): step " + std::to_string(step) + " (time " + fmt6(t_new) +
+                       ") did not converge (tolerance " + fmt6(tolerance_) + "); residual per Newton iteration: " +
                        history.str() + ". The outputs hold the steps before it. Try a smaller 'Fixed dt' or a larger "
                        "'Maximum Solver Iterations'.");
       for (int q = 0; q < n3; ++q) y[q] = x[q] + u[q];
@@ -129,13 +122,11 @@ class Implicit : public Solver {
       rc.write_outputs(global_step, t_new);
       if (log)
         std::fprintf(stderr, "Implicit: step %d, t = %s: %d Newton iterations, residual %s\n", global_step,
-                     fmt(t_new).c_str(), iterations, fmt(norm).c_str());
-      int mine = interrupt_requested(), any = 0;
-      MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, s.comm);
-      if (any) {
+                     fmt6(t_new).c_str(), iterations, fmt6(norm).c_str());
+      if (any_rank_interrupted(s.comm)) {
         rc.write_outputs(global_step, t_new, true);
         throw Interrupted("interrupted after step " + std::to_string(step) + " of " + std::to_string(nsteps) + " (time " +
-                          fmt(t_new) + " s); every output holds the state up to that step");
+                          fmt6(t_new) + " s); every output holds the state up to that step");
       }
     }
     rc.steps_taken += nsteps;
@@ -146,12 +137,6 @@ class Implicit : public Solver {
   }
 
  private:
-  static void timed_force(Scene& s, RunControl& rc) {
-    const auto start = std::chrono::steady_clock::now();
-    s.evaluate_internal_force(0.0);
-    rc.force_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  }
-
   // From u: the Newmark a and v, the forces, and R = beta dt^2 (rho a - f - b) on free DOFs;
   // returns |R|_2 over all ranks (infinite when not finite).
   double residual(Scene& s, RunControl& rc, double t, const std::vector<double>& u2, const std::vector<double>& v2,

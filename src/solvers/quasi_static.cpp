@@ -7,7 +7,7 @@
 // retried a bounded number of times; then the run stops (RunError) with the residual history,
 // the outputs holding the last converged step.
 #include "core/errors.hpp"
-#include "core/interrupt.hpp"
+#include "solvers/implicit_support.hpp"
 #include "solvers/implicit_system.hpp"
 #include "solvers/solver.hpp"
 
@@ -21,13 +21,6 @@
 namespace kerf {
 
 namespace {
-
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
 
 // Peridigm's "Adaptive Load-Stepping" list: how often a load step may be halved.
 ComponentSpec adaptive_spec() {
@@ -173,7 +166,7 @@ class QuasiStatic : public Solver {
         else measure = residual(s, rc, t, du, prescribed, r);
       }
       std::ostringstream attempt;
-      attempt << "[" << fmt(t_prev) << " -> " << fmt(t) << "] " << fmt(measure);
+      attempt << "[" << fmt6(t_prev) << " -> " << fmt6(t) << "] " << fmt6(measure);
       int iterations = 0, linear = 0;
       std::vector<double> measures{measure};
       bool failed = false;
@@ -197,9 +190,9 @@ class QuasiStatic : public Solver {
         for (int q = 0; q < n3; ++q)
           if (prescribed[q]) dir[q] = 0.0;
         measure = line_search(s, rc, t, du, dir, prescribed, r, measure, trial);
-        attempt << ", " << fmt(measure);
+        attempt << ", " << fmt6(measure);
         measures.push_back(measure);
-        if (verbose_ && log) std::fprintf(stderr, "  iteration %d: residual %s\n", iterations, fmt(measure).c_str());
+        if (verbose_ && log) std::fprintf(stderr, "  iteration %d: residual %s\n", iterations, fmt6(measure).c_str());
       }
       rc.output_context.nonlinear_solver_iterations += iterations;
       linear_total += linear;
@@ -216,7 +209,7 @@ class QuasiStatic : public Solver {
             // time, starting from its state and its rate.
             if (log)
               std::fprintf(stderr, "%s: load step to t = %s not converged after %d halvings; switching to Verlet from t = %s\n",
-                           name_.c_str(), fmt(t).c_str(), cuts_this_step - 1, fmt(t_prev).c_str());
+                           name_.c_str(), fmt6(t).c_str(), cuts_this_step - 1, fmt6(t_prev).c_str());
             std::copy(rate.begin(), rate.end(), v);
             timed_force(s, rc);
             s.compute_acceleration(t_prev);
@@ -228,15 +221,15 @@ class QuasiStatic : public Solver {
             switch_to_verlet_->run(s, rc);
             return;
           }
-          throw RunError(name_ + " (" + path_ + "): load step to time " + fmt(t) + " did not converge (tolerance " +
-                         fmt(tolerance) + ") after " + std::to_string(cuts_this_step - 1) +
+          throw RunError(name_ + " (" + path_ + "): load step to time " + fmt6(t) + " did not converge (tolerance " +
+                         fmt6(tolerance) + ") after " + std::to_string(cuts_this_step - 1) +
                          " halvings of this step (" + std::to_string(cuts_total - 1) + " in all); residual (" +
                          (infinity_weight_ > 0 ? "|r|_2 + 20 |r|_inf" : "|r|_2") + ") per Newton iteration of each attempt: " + history +
-                         ". The outputs hold the last converged load step (time " + fmt(t_prev) +
+                         ". The outputs hold the last converged load step (time " + fmt6(t_prev) +
                          "). Try more load steps, a larger 'Maximum Solver Iterations' or 'Absolute Tolerance'.");
         }
         if (log)
-          std::fprintf(stderr, "%s: load step to t = %s not converged (%s); halving it\n", name_.c_str(), fmt(t).c_str(), why.c_str());
+          std::fprintf(stderr, "%s: load step to t = %s not converged (%s); halving it\n", name_.c_str(), fmt6(t).c_str(), why.c_str());
         times.insert(times.begin() + static_cast<long>(k), t_prev + 0.5 * dt);
         --k;
         continue;
@@ -255,7 +248,7 @@ class QuasiStatic : public Solver {
       rc.write_outputs(global_step, t);
       if (log)
         std::fprintf(stderr, "%s: load step %d, t = %s: %d Newton iterations, %d linear iterations, residual %s (tolerance %s)\n", name_.c_str(),
-                     global_step, fmt(t).c_str(), iterations, linear, fmt(measure).c_str(), fmt(tolerance).c_str());
+                     global_step, fmt6(t).c_str(), iterations, linear, fmt6(measure).c_str(), fmt6(tolerance).c_str());
       if (reduce_remaining_ && cuts_this_step > 0) {
         const double final_time = times.back();
         times.erase(times.begin() + static_cast<long>(k) + 1, times.end());
@@ -265,11 +258,9 @@ class QuasiStatic : public Solver {
       cuts_this_step = 0;
       history.clear();
       t_prev = t;
-      int mine = interrupt_requested(), any = 0;
-      MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, s.comm);
-      if (any) {
+      if (any_rank_interrupted(s.comm)) {
         rc.write_outputs(global_step, t, true);
-        throw Interrupted("interrupted after load step " + std::to_string(converged_steps) + " (time " + fmt(t) +
+        throw Interrupted("interrupted after load step " + std::to_string(converged_steps) + " (time " + fmt6(t) +
                           " s); every output holds the state up to that step");
       }
     }
@@ -299,13 +290,7 @@ class QuasiStatic : public Solver {
     if (n < 4) return "";
     const double hi = std::max({m[n - 1], m[n - 2], m[n - 3]}), lo = std::min({m[n - 1], m[n - 2], m[n - 3]});
     if (!(hi < 2.0 * lo) || !(m[0] > 1e3 * hi)) return "";
-    return "; the residual stalls near " + fmt(lo) + ", likely the round-off of the force sums: the tolerance may be too small";
-  }
-
-  static void timed_force(Scene& s, RunControl& rc) {
-    const auto start = std::chrono::steady_clock::now();
-    s.evaluate_internal_force(0.0);
-    rc.force_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return "; the residual stalls near " + fmt6(lo) + ", likely the round-off of the force sums: the tolerance may be too small";
   }
 
   // r = V (f + b) at y = x + u + du, zero on prescribed DOFs; returns Peridigm's measure

@@ -1,0 +1,36 @@
+#pragma once
+// Small pieces the implicit solvers (QuasiStatic, Implicit) share.
+#include "core/interrupt.hpp"
+#include "solvers/solver.hpp"
+
+#include <mpi.h>
+
+#include <chrono>
+#include <sstream>
+#include <string>
+
+namespace kerf {
+
+// Six significant digits, for log lines and messages.
+inline std::string fmt6(double v) {
+  std::ostringstream os;
+  os.precision(6);
+  os << v;
+  return os.str();
+}
+
+// The internal force at the current positions, timed into the run's force seconds.
+inline void timed_force(Scene& s, RunControl& rc) {
+  const auto start = std::chrono::steady_clock::now();
+  s.evaluate_internal_force(0.0);
+  rc.force_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// True on every rank when any rank has seen SIGINT/SIGTERM (checked once per step).
+inline bool any_rank_interrupted(MPI_Comm comm) {
+  int mine = interrupt_requested(), any = 0;
+  MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, comm);
+  return any != 0;
+}
+
+}  // namespace kerf
