@@ -169,3 +169,7 @@ add_test(NAME regression.interrupt
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_interrupt.sh $<TARGET_FILE:kerf> $<TARGET_FILE:kerf-diff>
                  ${CMAKE_CURRENT_BINARY_DIR}/runs/interrupt ${CMAKE_CURRENT_SOURCE_DIR}/long_ring.yaml expanding_ring.e)
 set_tests_properties(regression.interrupt PROPERTIES LABELS "regression" TIMEOUT 120)
+add_test(NAME regression.interrupt_quasi_static
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_interrupt.sh $<TARGET_FILE:kerf> $<TARGET_FILE:kerf-diff>
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/interrupt_quasi_static ${CMAKE_CURRENT_SOURCE_DIR}/long_bar_qs.xml long_bar_qs.e)
+set_tests_properties(regression.interrupt_quasi_static PROPERTIES LABELS "regression" TIMEOUT 120)

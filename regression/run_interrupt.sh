@@ -13,6 +13,6 @@ wait "$pid"
 rc=$?
 cat run.log
 [ "$rc" -eq 4 ] || { echo "expected exit code 4 after SIGINT, got $rc"; exit 1; }
-grep -q "interrupted after step" run.log || { echo "no interruption message"; exit 1; }
+grep -q "interrupted after" run.log || { echo "no interruption message"; exit 1; }
 "$kerf_diff" "$out" "$out" > diff.log || { echo "output not readable:"; cat diff.log; exit 1; }
 echo "interrupted cleanly; $out is readable"
