@@ -159,10 +159,11 @@ TEST(QuasiStatic, AStepThatCannotConvergeStopsWithTheLastConvergedStepKept) {
   EXPECT_EQ(rec.times, (std::vector<double>{0.0, 1.0, 1.25}));
 }
 
-// The assembled stiffness (with ILU(0) or Jacobi) and the matrix-free one give the same answer.
-TEST(QuasiStatic, AssembledAndMatrixFreeTangentsAgree) {
+// The assembled stiffness (with ILU(0) or Jacobi), the matrix-free one and finite differences of
+// the force give the same answer.
+TEST(QuasiStatic, AssembledMatrixFreeAndFiniteDifferenceTangentsAgree) {
   std::vector<std::vector<double>> results;
-  for (const char* choice : {"", "Assembled|RILUK", "Assembled|Jacobi"}) {
+  for (const char* choice : {"", "Assembled|RILUK", "Assembled|Jacobi", "Finite Difference|Jacobi"}) {
     TempDir dir;
     std::string deck = replace_once(kDeck, "TOLERANCE", "1.0e-3");
     const std::string c = choice;

@@ -30,8 +30,9 @@ class Implicit : public Solver {
         .optional_string("Kerf Preconditioner", "Jacobi", "preconditioner of the CG solves: Jacobi, RILUK (assembled only) or None",
                          {"Jacobi", "RILUK", "None"})
         .optional_string("Kerf Tangent", "Matrix-Free",
-                         "Matrix-Free: K applied in O(bonds) per product (3x3 block Jacobi); Assembled: a CrsMatrix (O(neighbors^2) entries per point for LPS)",
-                         {"Matrix-Free", "Assembled"})
+                         "Matrix-Free: the analytic K applied in O(bonds) per product (3x3 block Jacobi); Assembled: a CrsMatrix "
+                         "(O(neighbors^2) entries per point for LPS); Finite Difference: one force evaluation per product (any material)",
+                         {"Matrix-Free", "Assembled", "Finite Difference"})
         .optional_bool("Verbose", false, "log every Newton iteration's residual");
   }
   Implicit(const Teuchos::ParameterList& p, const std::string& path)
@@ -43,7 +44,8 @@ class Implicit : public Solver {
         verbose_(get_bool(p, "Verbose", path)),
         path_(path) {
     linear_.preconditioner = get_string(p, "Kerf Preconditioner", path);
-    linear_.matrix_free = get_string(p, "Kerf Tangent", path) == "Matrix-Free";
+    linear_.matrix_free = get_string(p, "Kerf Tangent", path) != "Assembled";
+    linear_.finite_difference = get_string(p, "Kerf Tangent", path) == "Finite Difference";
     if (linear_.matrix_free && linear_.preconditioner == "RILUK")
       throw DeckError(join_path(path, "Kerf Preconditioner"), "RILUK needs the assembled tangent ('Kerf Tangent' = 'Assembled')");
     linear_.tolerance = 1e-10;  // Peridigm's fixed CG tolerance for Implicit

@@ -127,6 +127,9 @@ struct ImplicitSystem::Impl {
   std::vector<double> mass;           // 3 per owned point (0 without a mass term)
   std::vector<double> block_inverse;  // 9 per owned point: inverses of K's 3 x 3 diagonal blocks
   std::vector<double> w, out;         // 3 per local point
+  // Finite differences: the state K is taken at (owned positions and force density).
+  std::vector<double> y0, f0;
+  bool analytic_diagonal = true;      // every material gives its diagonal blocks (the preconditioner)
 };
 
 namespace {
@@ -148,9 +151,13 @@ class TangentOperator : public OP {
       std::fill(m_.w.begin(), m_.w.end(), 0.0);
       std::fill(m_.out.begin(), m_.out.end(), 0.0);
       for (size_t k = 0; k < n; ++k) m_.w[k] = m_.fixed[k] ? 0.0 : x[k];
-      if (s.halo) s.halo->import(m_.w.data(), 3);
-      for (auto& b : s.blocks) b.material->apply_tangent(s.context(b), m_.w.data(), m_.out.data());
-      if (s.halo) s.halo->sum_into_owners(m_.out.data(), 3);
+      if (m_.options.finite_difference) {
+        difference_product(s);
+      } else {
+        if (s.halo) s.halo->import(m_.w.data(), 3);
+        for (auto& b : s.blocks) b.material->apply_tangent(s.context(b), m_.w.data(), m_.out.data());
+        if (s.halo) s.halo->sum_into_owners(m_.out.data(), 3);
+      }
       for (size_t k = 0; k < n; ++k) {
         const double kx = m_.fixed[k] ? x[k] : -vol[k / 3] * m_.out[k] + m_.mass[k] * x[k];
         y[k] = beta == 0.0 ? alpha * kx : alpha * kx + beta * y[k];
@@ -159,6 +166,24 @@ class TangentOperator : public OP {
   }
 
  private:
+  // out = (f(y0 + eps w) - f(y0)) / eps on owned DOFs, damage frozen; eps = sqrt(machine eps)
+  // (1 + |y0|_inf) / |w|_inf (the usual Jacobian-free Newton-Krylov step). Leaves the positions
+  // at y0 and the force density of the probe: the solver's next residual evaluation sets both.
+  void difference_product(Scene& s) const {
+    const size_t n = 3 * static_cast<size_t>(m_.num_owned);
+    double norms[2] = {0.0, 0.0}, all[2] = {0.0, 0.0};
+    for (size_t k = 0; k < n; ++k) norms[0] = std::max(norms[0], std::abs(m_.w[k])), norms[1] = std::max(norms[1], std::abs(m_.y0[k]));
+    MPI_Allreduce(norms, all, 2, MPI_DOUBLE, MPI_MAX, s.comm);
+    if (!(all[0] > 0.0)) return;
+    const double eps = 1.4901161193847656e-08 * (1.0 + all[1]) / all[0];
+    double* yc = s.fields.get(field::current_position);
+    for (size_t k = 0; k < n; ++k) yc[k] = m_.y0[k] + eps * m_.w[k];
+    s.evaluate_internal_force(0.0, /*update_damage=*/false);
+    const double* f = s.fields.get(field::force_density);
+    for (size_t k = 0; k < n; ++k) m_.out[k] = (f[k] - m_.f0[k]) / eps;
+    std::copy(m_.y0.begin(), m_.y0.end(), yc);
+  }
+
   ImplicitSystem::Impl& m_;
 };
 
@@ -259,9 +284,11 @@ LinearSolveResult solve_with(ImplicitSystem::Impl& m, const std::string& precond
 ImplicitSystem::ImplicitSystem(Scene& s, const LinearSolverOptions& options) : impl_(new Impl) {
   Impl& m = *impl_;
   m.options = options;
-  for (const auto& b : s.blocks)
-    if (!b.material->has_tangent())
-      throw NotSupported("Blocks/" + b.name, "(material)", "its material has no tangent for the implicit solvers");
+  bool all_analytic = true;
+  for (const auto& b : s.blocks) all_analytic = all_analytic && b.material->has_tangent();
+  if (!all_analytic && !m.options.finite_difference)
+    throw RunError("a material of this deck has no analytic tangent: use 'Kerf Tangent' = 'Finite Difference'");
+  m.analytic_diagonal = all_analytic;
   m.comm = Teuchos::rcp(new Teuchos::MpiComm<int>(s.comm));
   m.num_owned = s.dec.num_owned;
   m.point_gid.assign(s.dec.cloud_index.begin(), s.dec.cloud_index.end());
@@ -271,6 +298,7 @@ ImplicitSystem::ImplicitSystem(Scene& s, const LinearSolverOptions& options) : i
   const Tpetra::global_size_t invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
   m.map = Teuchos::rcp(new Map(invalid, Teuchos::ArrayView<const long long>(dofs), 0, m.comm));
   m.scene = &s;
+  if (m.options.finite_difference) m.options.matrix_free = true;
   if (m.options.matrix_free) {
     if (m.options.preconditioner == "RILUK")
       throw RunError("the RILUK preconditioner needs the assembled tangent ('Kerf Tangent' = 'Assembled')");
@@ -279,6 +307,8 @@ ImplicitSystem::ImplicitSystem(Scene& s, const LinearSolverOptions& options) : i
     m.block_inverse.assign(9 * static_cast<size_t>(m.num_owned), 0.0);
     m.w.assign(3 * static_cast<size_t>(s.dec.num_local), 0.0);
     m.out.assign(3 * static_cast<size_t>(s.dec.num_local), 0.0);
+    m.y0.assign(3 * static_cast<size_t>(m.num_owned), 0.0);
+    m.f0.assign(3 * static_cast<size_t>(m.num_owned), 0.0);
     return;
   }
 
@@ -320,9 +350,19 @@ void ImplicitSystem::assemble(Scene& s, const char* prescribed, const double* di
     const int n3 = 3 * m.num_owned;
     std::copy(prescribed, prescribed + n3, m.fixed.begin());
     for (int k = 0; k < n3; ++k) m.mass[k] = diagonal ? diagonal[k] : 0.0;
+    if (m.options.finite_difference) {
+      const double* y = s.fields.get(field::current_position);
+      const double* f = s.fields.get(field::force_density);
+      std::copy(y, y + n3, m.y0.begin());
+      std::copy(f, f + n3, m.f0.begin());
+    }
+    // The diagonal blocks: the materials' own (their absence leaves only the mass term, or the
+    // identity, to precondition with).
     std::vector<double> blocks(9 * static_cast<size_t>(s.dec.num_local), 0.0);
-    for (auto& b : s.blocks) b.material->linearize(s.context(b));
-    for (auto& b : s.blocks) b.material->add_tangent_diagonal(s.context(b), blocks.data());
+    if (!m.options.finite_difference)
+      for (auto& b : s.blocks) b.material->linearize(s.context(b));
+    if (m.analytic_diagonal)
+      for (auto& b : s.blocks) b.material->add_tangent_diagonal(s.context(b), blocks.data());
     if (s.halo) s.halo->sum_into_owners(blocks.data(), 9);
     const double* vol = s.fields.get(field::volume);
     for (int i = 0; i < m.num_owned; ++i) {

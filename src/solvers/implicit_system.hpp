@@ -1,10 +1,12 @@
 #pragma once
 // The linearized system of the implicit solvers: the stiffness K = -d(V f)/du over the owned DOFs
 // from the materials' analytic tangents, prescribed DOFs' rows and columns replaced by the
-// identity, solved by a Belos Krylov method. Two forms: matrix-free (K applied in O(bonds) per
-// product, a 3 x 3 block-Jacobi preconditioner from the diagonal blocks), or assembled (a Tpetra
-// CrsMatrix with the peridynamic sparsity, O(neighbors^2) entries per point for state-based
-// materials, Ifpack2 preconditioners). Trilinos stays inside implicit_system.cpp.
+// identity, solved by a Belos Krylov method. Three forms: matrix-free (K applied in O(bonds) per
+// product, a 3 x 3 block-Jacobi preconditioner from the diagonal blocks), finite-difference
+// (K w = -V (f(y + eps w) - f(y)) / eps, one force evaluation per product, for materials without
+// an analytic tangent), or assembled (a Tpetra CrsMatrix with the peridynamic sparsity,
+// O(neighbors^2) entries per point for state-based materials, Ifpack2 preconditioners).
+// Trilinos stays inside implicit_system.cpp.
 #include "solvers/scene.hpp"
 
 #include <memory>
@@ -14,6 +16,7 @@ namespace kerf {
 
 struct LinearSolverOptions {
   bool matrix_free = true;               // false: assemble a CrsMatrix
+  bool finite_difference = false;        // matrix-free by force differences (any material)
   std::string method = "CG";             // Belos: "CG" (K is symmetric positive definite) or "GMRES"
   std::string preconditioner = "Jacobi";  // "Jacobi" (3 x 3 blocks matrix-free, Ifpack2's point Jacobi
                                          // assembled), "RILUK" (ILU(0), assembled only) or "None"

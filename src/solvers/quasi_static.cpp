@@ -54,8 +54,9 @@ class QuasiStatic : public Solver {
                          "preconditioner of the linear solves: Jacobi (3x3 blocks matrix-free, Ifpack2's assembled), RILUK (ILU(0), assembled only; falls back to Jacobi if it breaks down) or None",
                          {"Jacobi", "RILUK", "None"})
         .optional_string("Kerf Tangent", "Matrix-Free",
-                         "Matrix-Free: K applied in O(bonds) per product (3x3 block Jacobi); Assembled: a CrsMatrix (O(neighbors^2) entries per point for LPS)",
-                         {"Matrix-Free", "Assembled"})
+                         "Matrix-Free: the analytic K applied in O(bonds) per product (3x3 block Jacobi); Assembled: a CrsMatrix "
+                         "(O(neighbors^2) entries per point for LPS); Finite Difference: one force evaluation per product (any material)",
+                         {"Matrix-Free", "Assembled", "Finite Difference"})
         .optional_double("Damped Newton Diagonal Scale Factor", 1.0001, "", "accepted at its default only (Kerf halves the load step instead of damping)")
         .optional_double("Damped Newton Diagonal Shift Factor", 0.00001, "", "accepted at its default only (as above)")
         .optional_bool("Verbose", false, "log every Newton iteration's residual")
@@ -71,7 +72,8 @@ class QuasiStatic : public Solver {
     linear_.max_iterations = get_int(p, "Belos Maximum Iterations", path);
     linear_.tolerance = get_double(p, "Belos Relative Tolerance", path);
     linear_.preconditioner = get_string(p, "Kerf Preconditioner", path);
-    linear_.matrix_free = get_string(p, "Kerf Tangent", path) == "Matrix-Free";
+    linear_.matrix_free = get_string(p, "Kerf Tangent", path) != "Assembled";
+    linear_.finite_difference = get_string(p, "Kerf Tangent", path) == "Finite Difference";
     if (linear_.matrix_free && linear_.preconditioner == "RILUK")
       throw DeckError(join_path(path, "Kerf Preconditioner"), "RILUK needs the assembled tangent ('Kerf Tangent' = 'Assembled')");
     verbose_ = get_bool(p, "Verbose", path);

@@ -40,10 +40,10 @@ void Scene::set_current_position() {
   for (int k = 0; k < n; ++k) y[k] = x[k] + u[k];
 }
 
-void Scene::evaluate_internal_force(double dt) {
+void Scene::evaluate_internal_force(double dt, bool update_damage) {
   if (halo)
     for (const auto& name : halo_fields) halo->import(fields.get(name), fields.spec(name).components);
-  if (has_damage)
+  if (has_damage && update_damage)
     for (auto& b : blocks)
       if (b.damage) b.damage->update_bond_damage(context(b, dt));
   for (const auto& name : summed_fields) {

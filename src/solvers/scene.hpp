@@ -56,9 +56,10 @@ class Scene {
   // y = x + u on owned points.
   void set_current_position();
   // Imports the halo fields (y, set by the solver on owned points, and whatever models declared),
-  // updates damage, then computes the internal force density on owned points (the accumulated
-  // fields' ghost contributions summed in).
-  void evaluate_internal_force(double dt);
+  // updates damage (unless `update_damage` is false: the finite-difference probes of the implicit
+  // solvers must not break bonds), then computes the internal force density on owned points (the
+  // accumulated fields' ghost contributions summed in).
+  void evaluate_internal_force(double dt, bool update_damage = true);
   // The body force density at time t on owned points (when a condition declares one).
   void compute_body_force(double t);
   // a = (f + b) / rho on owned points, with body forces at time t.
