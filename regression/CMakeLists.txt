@@ -61,11 +61,18 @@ foreach(dir ${KERF_CASE_DIRS})
     if(NOT EXISTS ${comp})
       set(comp ${comps})
     endif()
+    # A folder with one gold file names its tests (Peridigm's two Bar_*_QS cases both write
+    # Bar.e); a folder with several names each by its gold file.
+    set(label ${name})
+    list(LENGTH golds ngolds)
+    if(ngolds EQUAL 1)
+      set(label ${case})
+    endif()
     foreach(np ${ranks})
-      set(test regression.${suite}.${name}.np${np})
+      set(test regression.${suite}.${label}.np${np})
       add_test(NAME ${test}
                COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh $<TARGET_FILE:kerf> $<TARGET_FILE:kerf-diff>
-                       ${KERF_MPIEXEC} ${np} ${CMAKE_CURRENT_BINARY_DIR}/runs/${suite}/${name}/np${np}
+                       ${KERF_MPIEXEC} ${np} ${CMAKE_CURRENT_BINARY_DIR}/runs/${suite}/${label}/np${np}
                        ${deck} ${name}.e ${gold} ${comp})
       set_tests_properties(${test} PROPERTIES LABELS "regression" PROCESSORS ${np} TIMEOUT 600)
     endforeach()
@@ -73,16 +80,21 @@ foreach(dir ${KERF_CASE_DIRS})
 endforeach()
 
 # Parallel consistency: each deck in consistency/ run serially and with 2 and 3 ranks must agree
-# to round-off (consistency/consistency.comp).
+# to round-off (consistency/consistency.comp, or the deck's own NAME.comp).
 file(GLOB KERF_CONSISTENCY_DECKS ${CMAKE_CURRENT_SOURCE_DIR}/consistency/*.yaml ${CMAKE_CURRENT_SOURCE_DIR}/consistency/*.xml)
 foreach(deck ${KERF_CONSISTENCY_DECKS})
   get_filename_component(name ${deck} NAME_WE)
+  # A deck's own NAME.comp, when it has one, replaces consistency.comp.
+  set(comp ${CMAKE_CURRENT_SOURCE_DIR}/consistency/consistency.comp)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/consistency/${name}.comp)
+    set(comp ${CMAKE_CURRENT_SOURCE_DIR}/consistency/${name}.comp)
+  endif()
   foreach(np 2 3)
     set(test regression.consistency.${name}.np${np})
     add_test(NAME ${test}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_consistency.sh $<TARGET_FILE:kerf> $<TARGET_FILE:kerf-diff>
                      ${KERF_MPIEXEC} ${np} ${CMAKE_CURRENT_BINARY_DIR}/runs/consistency/${name}/np${np} ${deck}
-                     ${name}.e ${CMAKE_CURRENT_SOURCE_DIR}/consistency/consistency.comp)
+                     ${name}.e ${comp})
     set_tests_properties(${test} PROPERTIES LABELS "regression" PROCESSORS ${np} TIMEOUT 600)
   endforeach()
 endforeach()
@@ -157,6 +169,10 @@ add_test(NAME regression.interrupt
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_interrupt.sh $<TARGET_FILE:kerf> $<TARGET_FILE:kerf-diff>
                  ${CMAKE_CURRENT_BINARY_DIR}/runs/interrupt ${CMAKE_CURRENT_SOURCE_DIR}/long_ring.yaml expanding_ring.e)
 set_tests_properties(regression.interrupt PROPERTIES LABELS "regression" TIMEOUT 120)
+add_test(NAME regression.interrupt_quasi_static
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_interrupt.sh $<TARGET_FILE:kerf> $<TARGET_FILE:kerf-diff>
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/interrupt_quasi_static ${CMAKE_CURRENT_SOURCE_DIR}/long_bar_qs.xml long_bar_qs.e)
+set_tests_properties(regression.interrupt_quasi_static PROPERTIES LABELS "regression" TIMEOUT 120)
 
 # Checkpoint/restart: runs stopped (shortened deck, SIGINT, kill -9, corrupted checkpoints) and
 # resumed equal uninterrupted runs, bit for bit on the same rank count (restart/run_restart.sh).

@@ -40,11 +40,11 @@ void Scene::set_current_position() {
   for (int k = 0; k < n; ++k) y[k] = x[k] + u[k];
 }
 
-void Scene::evaluate_internal_force(double dt) {
+void Scene::evaluate_internal_force(double dt, bool update_damage) {
   if (halo)
     for (const auto& name : halo_fields) halo->import(fields.get(name), fields.spec(name).components);
   long long broken = 0;
-  if (has_damage)
+  if (has_damage && update_damage)
     for (auto& b : blocks)
       if (b.damage) broken += b.damage->update_bond_damage(context(b, dt));
   for (const auto& name : summed_fields) {
@@ -62,15 +62,19 @@ void Scene::evaluate_internal_force(double dt) {
   }
 }
 
+void Scene::compute_body_force(double t) {
+  if (!has_body_force) return;
+  BCState s = bc_state();
+  std::fill(s.body_force, s.body_force + 3 * static_cast<size_t>(dec.num_owned), 0.0);
+  for (auto& c : conditions) c->apply_body_force(s, t);
+}
+
 void Scene::compute_acceleration(double t) {
   const double* f = fields.get(field::force_density);
   const double* rho = fields.get(field::density);
   double* a = fields.get(field::acceleration);
   BCState s = bc_state();
-  if (has_body_force) {
-    std::fill(s.body_force, s.body_force + 3 * static_cast<size_t>(dec.num_owned), 0.0);
-    for (auto& c : conditions) c->apply_body_force(s, t);
-  }
+  compute_body_force(t);
   const double* fc = contact || tools ? fields.get("Contact_Force_Density") : nullptr;
   for (int i = 0; i < dec.num_owned; ++i)
     for (int d = 0; d < 3; ++d)

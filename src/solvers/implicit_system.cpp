@@ -1,0 +1,461 @@
+#include "solvers/implicit_system.hpp"
+
+#include "core/errors.hpp"
+
+#include <BelosLinearProblem.hpp>
+#include <BelosSolverFactory_Tpetra.hpp>
+#include <BelosTpetraAdapter.hpp>
+#include <Ifpack2_Factory.hpp>
+#include <Teuchos_DefaultMpiComm.hpp>
+#include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_Map.hpp>
+#include <Tpetra_MultiVector.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace kerf {
+
+namespace {
+
+using Map = Tpetra::Map<int, long long>;
+using Graph = Tpetra::CrsGraph<int, long long>;
+using Matrix = Tpetra::CrsMatrix<double, int, long long>;
+using MV = Tpetra::MultiVector<double, int, long long>;
+using OP = Tpetra::Operator<double, int, long long>;
+using RowMatrix = Tpetra::RowMatrix<double, int, long long>;
+
+// Sums V_row * (-d f/d y) into the matrix, leaving out every entry whose row or column is
+// prescribed (those rows and columns become the identity). Owned rows are summed by local
+// indices (`col_lid`: the column-map index of each local DOF); rows of ghost points by global
+// ids, which Tpetra sends to their owners when the matrix is fill-completed.
+class MatrixSink : public TangentSink {
+ public:
+  MatrixSink(Matrix& a, const long long* point_gid, const int* col_lid, int num_owned, const double* volume,
+             const double* prescribed)
+      : a_(a), gid_(point_gid), col_lid_(col_lid), num_owned_(num_owned), volume_(volume), prescribed_(prescribed) {}
+  void add(int row, int ncols, const int* cols, const double* vals) override {
+    const int width = 3 * ncols;
+    const bool owned = row < num_owned_;
+    for (int r = 0; r < 3; ++r) {
+      if (prescribed_[3 * row + r] != 0.0) continue;
+      const double scale = -volume_[row];
+      lids_.clear();
+      gids_.clear();
+      vals_.clear();
+      for (int c = 0; c < ncols; ++c)
+        for (int k = 0; k < 3; ++k) {
+          const int q = 3 * cols[c] + k;
+          if (prescribed_[q] != 0.0) continue;
+          if (owned) lids_.push_back(col_lid_[q]);
+          else gids_.push_back(3 * gid_[cols[c]] + k);
+          vals_.push_back(scale * vals[r * width + 3 * c + k]);
+        }
+      if (owned)
+        a_.sumIntoLocalValues(3 * row + r, Teuchos::ArrayView<const int>(lids_), Teuchos::ArrayView<const double>(vals_));
+      else
+        a_.sumIntoGlobalValues(3 * gid_[row] + r, Teuchos::ArrayView<const long long>(gids_),
+                               Teuchos::ArrayView<const double>(vals_));
+    }
+  }
+
+ private:
+  Matrix& a_;
+  const long long* gid_;
+  const int* col_lid_;
+  int num_owned_;
+  const double* volume_;
+  const double* prescribed_;
+  std::vector<int> lids_;
+  std::vector<long long> gids_;
+  std::vector<double> vals_;
+};
+
+// Point-level sparsity over local points (owned then ghosts): the sorted column points of every
+// local row point. State-based (reach 2): every pair among {i} and its neighbors, for each owned
+// i; bond-based (reach 1): i with each neighbor and itself.
+std::vector<std::vector<int>> point_sparsity(const Scene& s) {
+  const int nl = s.dec.num_local;
+  const int* off = s.dec.bonds.offsets.data();
+  const int* nbr = s.dec.bonds.neighbors.data();
+  std::vector<std::vector<int>> rows(nl);
+  std::vector<int> mark(nl, -1);
+  // Reach of the point each owned point belongs to (its block's material).
+  std::vector<int> reach(s.dec.num_owned, 1);
+  for (const auto& b : s.blocks)
+    for (int i = b.begin; i < b.end; ++i) reach[i] = b.material->tangent_reach();
+  // For each local row point a: the owned i whose neighborhood holds a (including a itself).
+  std::vector<std::vector<int>> holders(nl);
+  for (int i = 0; i < s.dec.num_owned; ++i) {
+    holders[i].push_back(i);
+    for (int b = off[i]; b < off[i + 1]; ++b) holders[nbr[b]].push_back(i);
+  }
+  for (int a = 0; a < nl; ++a) {
+    std::vector<int>& cols = rows[a];
+    auto take = [&](int c) {
+      if (mark[c] != a) mark[c] = a, cols.push_back(c);
+    };
+    take(a);
+    for (int i : holders[a]) {
+      if (reach[i] == 2 || i == a) {
+        take(i);
+        for (int b = off[i]; b < off[i + 1]; ++b) take(nbr[b]);
+      } else {
+        take(i);  // bond-based: a couples with the owner i of the bond only
+      }
+    }
+    std::sort(cols.begin(), cols.end());
+  }
+  return rows;
+}
+
+}  // namespace
+
+struct ImplicitSystem::Impl {
+  LinearSolverOptions options;
+  Scene* scene = nullptr;
+  Teuchos::RCP<const Teuchos::Comm<int>> comm;
+  Teuchos::RCP<const Map> map;
+  Teuchos::RCP<Matrix> matrix;
+  std::vector<long long> point_gid;   // per local point (owned + ghost)
+  std::vector<double> prescribed;     // 3 per local point, ghosts imported
+  std::vector<int> col_lid;           // 3 per local point: its DOFs' column-map indices
+  int num_owned = 0;
+  // Matrix-free: the state of the last assemble() and work arrays over local points.
+  std::vector<char> fixed;            // 3 per owned point
+  std::vector<double> mass;           // 3 per owned point (0 without a mass term)
+  std::vector<double> block_inverse;  // 9 per owned point: inverses of K's 3 x 3 diagonal blocks
+  std::vector<double> w, out;         // 3 per local point
+  // Finite differences: the state K is taken at (owned positions and force density).
+  std::vector<double> y0, f0;
+  bool analytic_diagonal = true;      // every material gives its diagonal blocks (the preconditioner)
+};
+
+namespace {
+
+// K w over the owned DOFs without a matrix: w's prescribed entries are dropped (K's identity
+// columns), ghosts imported, the materials' tangents applied, ghost contributions summed back.
+class TangentOperator : public OP {
+ public:
+  explicit TangentOperator(ImplicitSystem::Impl& m) : m_(m) {}
+  Teuchos::RCP<const Map> getDomainMap() const override { return m_.map; }
+  Teuchos::RCP<const Map> getRangeMap() const override { return m_.map; }
+  void apply(const MV& X, MV& Y, Teuchos::ETransp mode, double alpha, double beta) const override {
+    Scene& s = *m_.scene;
+    const double* vol = s.fields.get(field::volume);
+    const size_t n = 3 * static_cast<size_t>(m_.num_owned);
+    for (size_t j = 0; j < X.getNumVectors(); ++j) {
+      auto x = X.getData(j);
+      auto y = Y.getDataNonConst(j);
+      std::fill(m_.w.begin(), m_.w.end(), 0.0);
+      std::fill(m_.out.begin(), m_.out.end(), 0.0);
+      for (size_t k = 0; k < n; ++k) m_.w[k] = m_.fixed[k] ? 0.0 : x[k];
+      if (m_.options.finite_difference) {
+        difference_product(s);
+      } else {
+        if (s.halo) s.halo->import(m_.w.data(), 3);
+        for (auto& b : s.blocks) b.material->apply_tangent(s.context(b), m_.w.data(), m_.out.data());
+        if (s.halo) s.halo->sum_into_owners(m_.out.data(), 3);
+      }
+      for (size_t k = 0; k < n; ++k) {
+        const double kx = m_.fixed[k] ? x[k] : -vol[k / 3] * m_.out[k] + m_.mass[k] * x[k];
+        y[k] = beta == 0.0 ? alpha * kx : alpha * kx + beta * y[k];
+      }
+    }
+  }
+
+ private:
+  // out = (f(y0 + eps w) - f(y0)) / eps on owned DOFs, damage frozen; eps = sqrt(machine eps)
+  // (1 + |y0|_inf) / |w|_inf (the usual Jacobian-free Newton-Krylov step). Leaves the positions
+  // at y0 and the force density of the probe: the solver's next residual evaluation sets both.
+  void difference_product(Scene& s) const {
+    const size_t n = 3 * static_cast<size_t>(m_.num_owned);
+    double norms[2] = {0.0, 0.0}, all[2] = {0.0, 0.0};
+    for (size_t k = 0; k < n; ++k) norms[0] = std::max(norms[0], std::abs(m_.w[k])), norms[1] = std::max(norms[1], std::abs(m_.y0[k]));
+    MPI_Allreduce(norms, all, 2, MPI_DOUBLE, MPI_MAX, s.comm);
+    if (!(all[0] > 0.0)) return;
+    const double eps = 1.4901161193847656e-08 * (1.0 + all[1]) / all[0];
+    double* yc = s.fields.get(field::current_position);
+    for (size_t k = 0; k < n; ++k) yc[k] = m_.y0[k] + eps * m_.w[k];
+    s.evaluate_internal_force(0.0, /*update_damage=*/false);
+    const double* f = s.fields.get(field::force_density);
+    for (size_t k = 0; k < n; ++k) m_.out[k] = (f[k] - m_.f0[k]) / eps;
+    std::copy(m_.y0.begin(), m_.y0.end(), yc);
+  }
+
+  ImplicitSystem::Impl& m_;
+};
+
+// The inverses of K's 3 x 3 diagonal blocks applied point by point.
+class BlockJacobi : public OP {
+ public:
+  explicit BlockJacobi(const ImplicitSystem::Impl& m) : m_(m) {}
+  Teuchos::RCP<const Map> getDomainMap() const override { return m_.map; }
+  Teuchos::RCP<const Map> getRangeMap() const override { return m_.map; }
+  void apply(const MV& X, MV& Y, Teuchos::ETransp mode, double alpha, double beta) const override {
+    for (size_t j = 0; j < X.getNumVectors(); ++j) {
+      auto x = X.getData(j);
+      auto y = Y.getDataNonConst(j);
+      for (int i = 0; i < m_.num_owned; ++i) {
+        const double* B = m_.block_inverse.data() + 9 * i;
+        for (int r = 0; r < 3; ++r) {
+          const double v = B[3 * r] * x[3 * i] + B[3 * r + 1] * x[3 * i + 1] + B[3 * r + 2] * x[3 * i + 2];
+          y[3 * i + r] = beta == 0.0 ? alpha * v : alpha * v + beta * y[3 * i + r];
+        }
+      }
+    }
+  }
+
+ private:
+  const ImplicitSystem::Impl& m_;
+};
+
+// The gist of a Trilinos exception: its last non-empty line (the first is a source location).
+std::string gist(const std::string& text) {
+  std::istringstream is(text);
+  std::string line, last;
+  while (std::getline(is, line))
+    if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
+  return last.substr(0, 200);
+}
+
+// Inverse of a 3 x 3 matrix (row-major) by cofactors; false when singular.
+bool invert3(const double* a, double* inv) {
+  const double c00 = a[4] * a[8] - a[5] * a[7], c01 = a[5] * a[6] - a[3] * a[8], c02 = a[3] * a[7] - a[4] * a[6];
+  const double det = a[0] * c00 + a[1] * c01 + a[2] * c02;
+  if (!(std::abs(det) > 0.0) || !std::isfinite(det)) return false;
+  const double d = 1.0 / det;
+  inv[0] = c00 * d, inv[1] = (a[2] * a[7] - a[1] * a[8]) * d, inv[2] = (a[1] * a[5] - a[2] * a[4]) * d;
+  inv[3] = c01 * d, inv[4] = (a[0] * a[8] - a[2] * a[6]) * d, inv[5] = (a[2] * a[3] - a[0] * a[5]) * d;
+  inv[6] = c02 * d, inv[7] = (a[1] * a[6] - a[0] * a[7]) * d, inv[8] = (a[0] * a[4] - a[1] * a[3]) * d;
+  return true;
+}
+
+}  // namespace
+
+LinearSolveResult solve_with(ImplicitSystem::Impl& m, const std::string& preconditioner, const Teuchos::RCP<MV>& b,
+                             const Teuchos::RCP<MV>& sol) {
+  Teuchos::RCP<const OP> op = m.options.matrix_free ? Teuchos::RCP<const OP>(Teuchos::rcp(new TangentOperator(m)))
+                                                    : Teuchos::RCP<const OP>(m.matrix);
+  auto problem = Teuchos::rcp(new Belos::LinearProblem<double, MV, OP>(op, sol, b));
+  Teuchos::RCP<Ifpack2::Preconditioner<double, int, long long>> prec;
+  if (m.options.matrix_free) {
+    if (preconditioner != "None") problem->setLeftPrec(Teuchos::rcp(new BlockJacobi(m)));
+  } else if (preconditioner != "None") {
+    Teuchos::ParameterList pp;
+    std::string type = "RILUK";
+    if (preconditioner == "Jacobi") {
+      type = "RELAXATION";
+      pp.set("relaxation: type", "Jacobi");
+    }
+    // A factorization can fail on one rank only (a zero pivot of its local block): the ranks
+    // agree on the outcome before anyone enters the Krylov solve's collectives.
+    std::string failure;
+    try {
+      prec = Ifpack2::Factory::create<RowMatrix>(type, m.matrix);
+      prec->setParameters(pp);
+      prec->initialize();
+      prec->compute();
+    } catch (const std::exception& e) {
+      failure = e.what();
+    }
+    int mine = failure.empty() ? 0 : 1, any = 0;
+    MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, m.scene->comm);
+    if (any) throw std::runtime_error(failure.empty() ? preconditioner + " failed on another rank" : failure);
+    problem->setLeftPrec(prec);
+  }
+  if (!problem->setProblem()) throw RunError("the linear system of the implicit solver could not be set up");
+  auto params = Teuchos::rcp(new Teuchos::ParameterList);
+  const long long rows = static_cast<long long>(m.map->getGlobalNumElements());
+  params->set("Maximum Iterations", m.options.max_iterations > 0 ? m.options.max_iterations
+                                                                  : static_cast<int>(std::min<long long>(rows, 1 << 30)));
+  params->set("Convergence Tolerance", m.options.tolerance);
+  if (m.options.method == "GMRES") params->set("Num Blocks", static_cast<int>(std::min<long long>(rows, 300)));
+  Belos::SolverFactory<double, MV, OP> factory;
+  auto solver = factory.create(m.options.method, params);
+  solver->setProblem(problem);
+  LinearSolveResult result;
+  result.converged = solver->solve() == Belos::Converged;
+  result.iterations = solver->getNumIters();
+  return result;
+}
+
+ImplicitSystem::ImplicitSystem(Scene& s, const LinearSolverOptions& options) : impl_(new Impl) {
+  Impl& m = *impl_;
+  m.options = options;
+  bool all_analytic = true;
+  for (const auto& b : s.blocks) all_analytic = all_analytic && b.material->has_tangent();
+  if (!all_analytic && !m.options.finite_difference)
+    throw RunError("a material of this deck has no analytic tangent: use 'Kerf Tangent' = 'Finite Difference'");
+  m.analytic_diagonal = all_analytic;
+  m.comm = Teuchos::rcp(new Teuchos::MpiComm<int>(s.comm));
+  m.num_owned = s.dec.num_owned;
+  m.point_gid.assign(s.dec.cloud_index.begin(), s.dec.cloud_index.end());
+  std::vector<long long> dofs(3 * static_cast<size_t>(m.num_owned));
+  for (int i = 0; i < m.num_owned; ++i)
+    for (int d = 0; d < 3; ++d) dofs[3 * i + d] = 3 * m.point_gid[i] + d;
+  const Tpetra::global_size_t invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
+  m.map = Teuchos::rcp(new Map(invalid, Teuchos::ArrayView<const long long>(dofs), 0, m.comm));
+  m.scene = &s;
+  if (m.options.finite_difference) m.options.matrix_free = true;
+  if (m.options.matrix_free) {
+    if (m.options.preconditioner == "RILUK")
+      throw RunError("the RILUK preconditioner needs the assembled tangent ('Kerf Tangent' = 'Assembled')");
+    m.fixed.assign(3 * static_cast<size_t>(m.num_owned), 0);
+    m.mass.assign(3 * static_cast<size_t>(m.num_owned), 0.0);
+    m.block_inverse.assign(9 * static_cast<size_t>(m.num_owned), 0.0);
+    m.w.assign(3 * static_cast<size_t>(s.dec.num_local), 0.0);
+    m.out.assign(3 * static_cast<size_t>(s.dec.num_local), 0.0);
+    m.y0.assign(3 * static_cast<size_t>(m.num_owned), 0.0);
+    m.f0.assign(3 * static_cast<size_t>(m.num_owned), 0.0);
+    return;
+  }
+
+  // Rows of ghost points go to their owners: an owned row is allocated for the sum of what every
+  // rank holds for it (an upper bound of their union; the unused room is freed at fillComplete).
+  const auto rows = point_sparsity(s);
+  std::vector<double> count(s.dec.num_local);
+  for (int a = 0; a < s.dec.num_local; ++a) count[a] = static_cast<double>(rows[a].size());
+  if (s.halo) s.halo->sum_into_owners(count.data(), 1);
+  std::vector<size_t> per_row(3 * static_cast<size_t>(m.num_owned));
+  for (int i = 0; i < m.num_owned; ++i)
+    for (int d = 0; d < 3; ++d) per_row[3 * i + d] = 3 * static_cast<size_t>(count[i]);
+  auto graph = Teuchos::rcp(new Graph(m.map, Teuchos::ArrayView<const size_t>(per_row)));
+  std::vector<long long> cols;
+  for (int a = 0; a < s.dec.num_local; ++a) {
+    cols.clear();
+    for (int c : rows[a])
+      for (int k = 0; k < 3; ++k) cols.push_back(3 * m.point_gid[c] + k);
+    for (int d = 0; d < 3; ++d)
+      graph->insertGlobalIndices(3 * m.point_gid[a] + d, Teuchos::ArrayView<const long long>(cols));
+  }
+  graph->fillComplete(m.map, m.map);
+  m.matrix = Teuchos::rcp(new Matrix(graph));
+  m.matrix->fillComplete(m.map, m.map);
+  m.prescribed.assign(3 * static_cast<size_t>(s.dec.num_local), 0.0);
+  const auto col_map = m.matrix->getColMap();
+  m.col_lid.resize(3 * static_cast<size_t>(s.dec.num_local));
+  for (int a = 0; a < s.dec.num_local; ++a)
+    for (int d = 0; d < 3; ++d) m.col_lid[3 * a + d] = col_map->getLocalElement(3 * m.point_gid[a] + d);
+}
+
+ImplicitSystem::~ImplicitSystem() = default;
+
+void ImplicitSystem::assemble(Scene& s, const char* prescribed, const double* diagonal) {
+  Impl& m = *impl_;
+  if (m.options.matrix_free) {
+    // Only the diagonal blocks are formed: K_ii = -V_i (d f/d y)_ii (+ the mass term), with the
+    // prescribed components' rows and columns replaced by the identity, then inverted.
+    const int n3 = 3 * m.num_owned;
+    std::copy(prescribed, prescribed + n3, m.fixed.begin());
+    for (int k = 0; k < n3; ++k) m.mass[k] = diagonal ? diagonal[k] : 0.0;
+    if (m.options.finite_difference) {
+      const double* y = s.fields.get(field::current_position);
+      const double* f = s.fields.get(field::force_density);
+      std::copy(y, y + n3, m.y0.begin());
+      std::copy(f, f + n3, m.f0.begin());
+    }
+    // The diagonal blocks: the materials' own (their absence leaves only the mass term, or the
+    // identity, to precondition with).
+    std::vector<double> blocks(9 * static_cast<size_t>(s.dec.num_local), 0.0);
+    if (!m.options.finite_difference)
+      for (auto& b : s.blocks) b.material->linearize(s.context(b));
+    if (m.analytic_diagonal)
+      for (auto& b : s.blocks) b.material->add_tangent_diagonal(s.context(b), blocks.data());
+    if (s.halo) s.halo->sum_into_owners(blocks.data(), 9);
+    const double* vol = s.fields.get(field::volume);
+    for (int i = 0; i < m.num_owned; ++i) {
+      double B[9];
+      for (int r = 0; r < 3; ++r)
+        for (int k = 0; k < 3; ++k) {
+          const bool fixed = prescribed[3 * i + r] || prescribed[3 * i + k];
+          B[3 * r + k] = fixed ? (r == k ? 1.0 : 0.0) : -vol[i] * blocks[9 * i + 3 * r + k] + (r == k ? m.mass[3 * i + r] : 0.0);
+        }
+      if (!invert3(B, m.block_inverse.data() + 9 * i)) {
+        // A point without bonds: no stiffness to precondition with; leave it unscaled.
+        std::fill(m.block_inverse.begin() + 9 * i, m.block_inverse.begin() + 9 * i + 9, 0.0);
+        for (int r = 0; r < 3; ++r) m.block_inverse[9 * i + 4 * r] = 1.0;
+      }
+    }
+    return;
+  }
+  std::fill(m.prescribed.begin(), m.prescribed.end(), 0.0);
+  for (int k = 0; k < 3 * m.num_owned; ++k) m.prescribed[k] = prescribed[k] ? 1.0 : 0.0;
+  if (s.halo) s.halo->import(m.prescribed.data(), 3);
+  // Positions of ghosts (and any halo state of the models) as the last force evaluation left them.
+  m.matrix->resumeFill();
+  m.matrix->setAllToScalar(0.0);
+  MatrixSink sink(*m.matrix, m.point_gid.data(), m.col_lid.data(), m.num_owned, s.fields.get(field::volume),
+                  m.prescribed.data());
+  for (auto& b : s.blocks) b.material->add_tangent(s.context(b), sink);
+  for (int k = 0; k < 3 * m.num_owned; ++k) {
+    const double value = prescribed[k] ? 1.0 : diagonal ? diagonal[k] : 0.0;
+    if (value == 0.0) continue;
+    const int lid = m.col_lid[k];
+    m.matrix->sumIntoLocalValues(k, Teuchos::ArrayView<const int>(&lid, 1), Teuchos::ArrayView<const double>(&value, 1));
+  }
+  m.matrix->fillComplete(m.map, m.map);
+}
+
+LinearSolveResult ImplicitSystem::solve(const double* rhs, double* x) {
+  Impl& m = *impl_;
+  const size_t n = 3 * static_cast<size_t>(m.num_owned);
+  auto b = Teuchos::rcp(new MV(m.map, 1));
+  auto sol = Teuchos::rcp(new MV(m.map, 1));
+  {
+    auto bv = b->getDataNonConst(0);
+    for (size_t k = 0; k < n; ++k) bv[k] = rhs[k];
+  }
+  sol->putScalar(0.0);
+  LinearSolveResult result;
+  // A breakdown (CG meeting a non-positive curvature, a bad pivot in the factorization) is
+  // retried with the next, more robust preconditioner (ILU(0) of a peridynamic stiffness need
+  // not be positive definite; Jacobi of an SPD matrix is); if every one fails, the solve failed
+  // and the nonlinear solver cuts the load step.
+  std::vector<std::string> chain{m.options.preconditioner};
+  for (const char* p : {"Jacobi", "None"})
+    if (std::find(chain.begin(), chain.end(), p) == chain.end() && chain.back() != "None") chain.push_back(p);
+  std::string notes;
+  for (const auto& p : chain) {
+    sol->putScalar(0.0);
+    try {
+      const int before = result.iterations;
+      result = solve_with(m, p, b, sol);
+      result.iterations += before;
+    } catch (const std::exception& e) {
+      result.converged = false;
+      result.message = e.what();
+    }
+    if (result.converged) {
+      m.options.preconditioner = p;  // later solves of this run start from the one that worked
+      break;
+    }
+    notes += (notes.empty() ? "" : "; ") + p + ": " + (result.message.empty() ? "not converged" : gist(result.message));
+  }
+  if (!result.converged) result.message = notes;
+  auto sv = sol->getData(0);
+  for (size_t k = 0; k < n; ++k) x[k] = sv[k];
+  return result;
+}
+
+long long ImplicitSystem::global_rows() const { return static_cast<long long>(impl_->map->getGlobalNumElements()); }
+long long ImplicitSystem::global_nonzeros() const {
+  return impl_->matrix.is_null() ? 0 : static_cast<long long>(impl_->matrix->getGlobalNumEntries());
+}
+
+void ImplicitSystem::apply(const double* x, double* y) const {
+  const Impl& m = *impl_;
+  const size_t n = 3 * static_cast<size_t>(m.num_owned);
+  MV xv(m.map, 1), yv(m.map, 1);
+  {
+    auto d = xv.getDataNonConst(0);
+    for (size_t k = 0; k < n; ++k) d[k] = x[k];
+  }
+  if (m.options.matrix_free) TangentOperator(const_cast<Impl&>(m)).apply(xv, yv, Teuchos::NO_TRANS, 1.0, 0.0);
+  else m.matrix->apply(xv, yv);
+  auto d = yv.getData(0);
+  for (size_t k = 0; k < n; ++k) y[k] = d[k];
+}
+
+}  // namespace kerf

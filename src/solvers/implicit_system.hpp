@@ -1,0 +1,59 @@
+#pragma once
+// The linearized system of the implicit solvers: the stiffness K = -d(V f)/du over the owned DOFs
+// from the materials' analytic tangents, prescribed DOFs' rows and columns replaced by the
+// identity, solved by a Belos Krylov method. Three forms: matrix-free (K applied in O(bonds) per
+// product, a 3 x 3 block-Jacobi preconditioner from the diagonal blocks), finite-difference
+// (K w = -V (f(y + eps w) - f(y)) / eps, one force evaluation per product, for materials without
+// an analytic tangent), or assembled (a Tpetra CrsMatrix with the peridynamic sparsity,
+// O(neighbors^2) entries per point for state-based materials, Ifpack2 preconditioners).
+// Trilinos stays inside implicit_system.cpp.
+#include "solvers/scene.hpp"
+
+#include <memory>
+#include <string>
+
+namespace kerf {
+
+struct LinearSolverOptions {
+  bool matrix_free = true;               // false: assemble a CrsMatrix
+  bool finite_difference = false;        // matrix-free by force differences (any material)
+  std::string method = "CG";             // Belos: "CG" (K is symmetric positive definite) or "GMRES"
+  std::string preconditioner = "Jacobi";  // "Jacobi" (3 x 3 blocks matrix-free, Ifpack2's point Jacobi
+                                         // assembled), "RILUK" (ILU(0), assembled only) or "None"
+  int max_iterations = 0;                // 0: the number of rows
+  double tolerance = 1e-8;               // relative residual of the linear solve
+};
+
+struct LinearSolveResult {
+  bool converged = false;
+  int iterations = 0;
+  std::string message;  // why the solver stopped, when it threw
+};
+
+class ImplicitSystem {
+ public:
+  // Builds the maps and the sparsity of the scene's bonds (every material must have a tangent).
+  ImplicitSystem(Scene& scene, const LinearSolverOptions& options);
+  ~ImplicitSystem();
+  ImplicitSystem(const ImplicitSystem&) = delete;
+  ImplicitSystem& operator=(const ImplicitSystem&) = delete;
+
+  // K at the scene's current positions (damage as last evaluated). `prescribed`: 3 flags per owned
+  // point. `diagonal` (optional, 3 per owned point): added to the free DOFs' diagonal (the mass
+  // term of implicit dynamics).
+  void assemble(Scene& scene, const char* prescribed, const double* diagonal = nullptr);
+  // Solves K x = rhs (owned DOFs, field layout); x starts from zero.
+  LinearSolveResult solve(const double* rhs, double* x);
+
+  long long global_rows() const;
+  long long global_nonzeros() const;
+  // y = K x (owned DOFs): for tests.
+  void apply(const double* x, double* y) const;
+
+  struct Impl;  // in implicit_system.cpp
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace kerf

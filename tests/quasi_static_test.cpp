@@ -1,0 +1,241 @@
+// End to end: the QuasiStatic solver's load steps, its Nonlinear_Solver_Iterations output, and a
+// run that cannot converge: it halves the failing step as often as allowed, then stops with exit
+// code 3, the residual history in the message, and the outputs holding the last converged step.
+#include "test_support.hpp"
+
+#include <exodusII.h>
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+using kerf_test::replace_once;
+using kerf_test::run_kerf;
+using kerf_test::TempDir;
+
+namespace {
+
+// A 4 x 2 x 2 steel bar (ids x fastest: the x = min face is 1 5 9 13, the x = max face 4 8 12 16),
+// clamped at one end; the other end is pulled by 1 mm from t = 1.5 on (nothing moves before).
+// Three load steps at 0, 1, 2.
+const char* kDeck = R"(<ParameterList>
+  <ParameterList name="Discretization">
+    <Parameter name="Type" type="string" value="PdQuickGrid"/>
+    <ParameterList name="TensorProduct3DMeshGenerator">
+      <Parameter name="Type" type="string" value="PdQuickGrid"/>
+      <Parameter name="X Origin" type="double" value="0.0"/>
+      <Parameter name="Y Origin" type="double" value="0.0"/>
+      <Parameter name="Z Origin" type="double" value="0.0"/>
+      <Parameter name="X Length" type="double" value="0.04"/>
+      <Parameter name="Y Length" type="double" value="0.02"/>
+      <Parameter name="Z Length" type="double" value="0.02"/>
+      <Parameter name="Number Points X" type="int" value="4"/>
+      <Parameter name="Number Points Y" type="int" value="2"/>
+      <Parameter name="Number Points Z" type="int" value="2"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Materials">
+    <ParameterList name="steel">
+      <Parameter name="Material Model" type="string" value="Elastic"/>
+      <Parameter name="Density" type="double" value="7800.0"/>
+      <Parameter name="Bulk Modulus" type="double" value="130.0e9"/>
+      <Parameter name="Shear Modulus" type="double" value="78.0e9"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Blocks">
+    <ParameterList name="all">
+      <Parameter name="Block Names" type="string" value="block_1"/>
+      <Parameter name="Material" type="string" value="steel"/>
+      <Parameter name="Horizon" type="double" value="0.0151"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Boundary Conditions">
+    <Parameter name="Left Node Set" type="string" value="1 5 9 13"/>
+    <Parameter name="Right Node Set" type="string" value="4 8 12 16"/>
+    <ParameterList name="Clamp x">
+      <Parameter name="Type" type="string" value="Prescribed Displacement"/>
+      <Parameter name="Node Set" type="string" value="Left Node Set"/>
+      <Parameter name="Coordinate" type="string" value="x"/>
+      <Parameter name="Value" type="string" value="0.0"/>
+    </ParameterList>
+    <ParameterList name="Clamp y">
+      <Parameter name="Type" type="string" value="Prescribed Displacement"/>
+      <Parameter name="Node Set" type="string" value="Left Node Set"/>
+      <Parameter name="Coordinate" type="string" value="y"/>
+      <Parameter name="Value" type="string" value="0.0"/>
+    </ParameterList>
+    <ParameterList name="Clamp z">
+      <Parameter name="Type" type="string" value="Prescribed Displacement"/>
+      <Parameter name="Node Set" type="string" value="Left Node Set"/>
+      <Parameter name="Coordinate" type="string" value="z"/>
+      <Parameter name="Value" type="string" value="0.0"/>
+    </ParameterList>
+    <ParameterList name="Pull">
+      <Parameter name="Type" type="string" value="Prescribed Displacement"/>
+      <Parameter name="Node Set" type="string" value="Right Node Set"/>
+      <Parameter name="Coordinate" type="string" value="x"/>
+      <Parameter name="Value" type="string" value="if(t&lt;1.5){value=0.0;} else{value=0.001;}"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Solver">
+    <Parameter name="Initial Time" type="double" value="0.0"/>
+    <Parameter name="Final Time" type="double" value="2.0"/>
+    <ParameterList name="QuasiStatic">
+      <Parameter name="Time Steps" type="string" value="0 1 2"/>
+      <Parameter name="Absolute Tolerance" type="double" value="TOLERANCE"/>
+      <Parameter name="Maximum Solver Iterations" type="int" value="3"/>
+      <ParameterList name="Adaptive Load-Stepping">
+        <Parameter name="Maximum load step reductions in one step" type="int" value="2"/>
+        <Parameter name="Maximum total load step reductions" type="int" value="2"/>
+      </ParameterList>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Output">
+    <Parameter name="Output Filename" type="string" value="bar"/>
+    <ParameterList name="Output Variables">
+      <Parameter name="Displacement" type="bool" value="true"/>
+      <Parameter name="Nonlinear_Solver_Iterations" type="bool" value="true"/>
+    </ParameterList>
+  </ParameterList>
+</ParameterList>
+)";
+
+struct Records {
+  std::vector<double> times, iterations;  // per record: time, Nonlinear_Solver_Iterations
+  std::vector<double> last_displacement_x;  // DisplacementX of the last record
+};
+
+Records read_records(const std::string& file) {
+  int cpu = 8, io = 0;
+  float version = 0;
+  Records r;
+  const int exo = ex_open(file.c_str(), EX_READ, &cpu, &io, &version);
+  if (exo < 0) return r;
+  const int n = static_cast<int>(ex_inquire_int(exo, EX_INQ_TIME));
+  r.times.resize(n);
+  if (n > 0) ex_get_all_times(exo, r.times.data());
+  int globals = 0;
+  ex_get_variable_param(exo, EX_GLOBAL, &globals);
+  std::vector<double> values(globals);
+  for (int k = 1; k <= n && globals > 0; ++k) {
+    ex_get_var(exo, k, EX_GLOBAL, 1, 1, globals, values.data());
+    r.iterations.push_back(values[0]);
+  }
+  int nodes = static_cast<int>(ex_inquire_int(exo, EX_INQ_NODES)), nodal = 0;
+  ex_get_variable_param(exo, EX_NODAL, &nodal);
+  if (n > 0 && nodal > 0) {
+    r.last_displacement_x.resize(nodes);
+    ex_get_var(exo, n, EX_NODAL, 1, 1, nodes, r.last_displacement_x.data());
+  }
+  ex_close(exo);
+  return r;
+}
+
+TEST(QuasiStatic, ConvergesAndCountsNewtonIterations) {
+  TempDir dir;
+  kerf_test::write_file(dir.file("bar.xml"), replace_once(kDeck, "TOLERANCE", "1.0e-3"));
+  const auto r = run_kerf({"bar.xml"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("QuasiStatic: load step 2, t = 2:"), std::string::npos) << r.err;
+  const Records rec = read_records(dir.file("bar.e"));
+  ASSERT_EQ(rec.times, (std::vector<double>{0.0, 1.0, 2.0}));
+  ASSERT_EQ(rec.iterations.size(), 3u);
+  EXPECT_EQ(rec.iterations[1], 0.0);  // nothing moves up to t = 1: the residual is exactly zero
+  EXPECT_GT(rec.iterations[2], 0.0);
+}
+
+TEST(QuasiStatic, AStepThatCannotConvergeStopsWithTheLastConvergedStepKept) {
+  TempDir dir;
+  // No residual of a loaded step reaches 1e-30 N: the step 1 -> 2 fails and is halved twice (to
+  // 1.5, where the load is already on, then to 1.25, where it is not, which converges); the step
+  // 1.25 -> 1.5 fails too, a third halving exceeds the total of 2, and the run stops.
+  kerf_test::write_file(dir.file("bar.xml"), replace_once(kDeck, "TOLERANCE", "1.0e-30"));
+  const auto r = run_kerf({"bar.xml"}, dir.path());
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("did not converge"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("residual (|r|_2 + 20 |r|_inf) per Newton iteration"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("The outputs hold the last converged load step (time 1.25)"), std::string::npos) << r.err;
+  const Records rec = read_records(dir.file("bar.e"));
+  EXPECT_EQ(rec.times, (std::vector<double>{0.0, 1.0, 1.25}));
+}
+
+// The assembled stiffness (with ILU(0) or Jacobi), the matrix-free one and finite differences of
+// the force give the same answer.
+TEST(QuasiStatic, AssembledMatrixFreeAndFiniteDifferenceTangentsAgree) {
+  std::vector<std::vector<double>> results;
+  for (const char* choice : {"", "Assembled|RILUK", "Assembled|Jacobi", "Finite Difference|Jacobi"}) {
+    TempDir dir;
+    std::string deck = replace_once(kDeck, "TOLERANCE", "1.0e-3");
+    const std::string c = choice;
+    if (!c.empty())
+      deck = replace_once(deck, "<ParameterList name=\"Adaptive Load-Stepping\">",
+                          "<Parameter name=\"Kerf Tangent\" type=\"string\" value=\"" + c.substr(0, c.find('|')) +
+                              "\"/><Parameter name=\"Kerf Preconditioner\" type=\"string\" value=\"" +
+                              c.substr(c.find('|') + 1) + "\"/><ParameterList name=\"Adaptive Load-Stepping\">");
+    kerf_test::write_file(dir.file("bar.xml"), deck);
+    const auto r = run_kerf({"bar.xml", "--quiet"}, dir.path());
+    ASSERT_EQ(r.exit_code, 0) << choice << ": " << r.err;
+    results.push_back(read_records(dir.file("bar.e")).last_displacement_x);
+    ASSERT_EQ(results.back().size(), 16u);
+  }
+  for (size_t k = 1; k < results.size(); ++k)
+    for (size_t i = 0; i < 16; ++i) EXPECT_NEAR(results[k][i], results[0][i], 1e-12) << "variant " << k << " point " << i;
+  EXPECT_NEAR(results[0][3], 0.001, 1e-15);  // the pulled end
+}
+
+// Peridigm's "Switch to Verlet": past the halving limits the run goes on explicitly from the last
+// converged load step to the final time instead of stopping.
+TEST(QuasiStatic, SwitchToVerletGoesOnFromTheLastConvergedStep) {
+  TempDir dir;
+  std::string deck = replace_once(kDeck, "TOLERANCE", "1.0e-30");
+  deck = replace_once(deck, "value=\"0 1 2\"", "value=\"0 1.0e-5 2.0e-5\"");
+  deck = replace_once(deck, "value=\"2.0\"", "value=\"2.0e-5\"");
+  deck = replace_once(deck, "if(t&lt;1.5){value=0.0;} else{value=0.001;}", "if(t&lt;1.5e-5){value=0.0;} else{value=1.0e-6;}");
+  deck = replace_once(deck, "<Parameter name=\"Maximum total load step reductions\" type=\"int\" value=\"2\"/>",
+                      "<Parameter name=\"Maximum total load step reductions\" type=\"int\" value=\"2\"/>"
+                      "<ParameterList name=\"Switch to Verlet\"><Parameter name=\"Safety Factor\" type=\"double\" value=\"0.5\"/></ParameterList>");
+  kerf_test::write_file(dir.file("bar.xml"), deck);
+  const auto r = run_kerf({"bar.xml"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("switching to Verlet from t = 1.25e-05"), std::string::npos) << r.err;
+  const Records rec = read_records(dir.file("bar.e"));
+  ASSERT_GT(rec.times.size(), 4u);
+  EXPECT_DOUBLE_EQ(rec.times[1], 1.0e-5);
+  EXPECT_DOUBLE_EQ(rec.times[2], 1.25e-5);
+  for (size_t k = 1; k < rec.times.size(); ++k) EXPECT_GT(rec.times[k], rec.times[k - 1]);
+  EXPECT_LE(rec.times.back(), 2.0e-5);
+  EXPECT_GT(rec.times.back(), 1.9e-5);
+}
+
+// Bad QuasiStatic lists stop before anything runs (exit 2), naming the deck path.
+TEST(QuasiStatic, BadListsAreDeckErrors) {
+  const std::string ok = replace_once(kDeck, "TOLERANCE", "1.0e-3");
+  const struct {
+    const char *from, *to, *expect;
+  } cases[] = {
+      {"<Parameter name=\"Time Steps\" type=\"string\" value=\"0 1 2\"/>",
+       "<Parameter name=\"Time Steps\" type=\"string\" value=\"0 1 x\"/>",
+       "Solver/QuasiStatic/Time Steps: 'x' is not a number"},
+      {"<Parameter name=\"Time Steps\" type=\"string\" value=\"0 1 2\"/>",
+       "<Parameter name=\"Time Steps\" type=\"string\" value=\"0 1 2\"/><Parameter name=\"Number of Load Steps\" type=\"int\" value=\"2\"/>",
+       "Solver/QuasiStatic: give exactly one of 'Number of Load Steps' and 'Time Steps'"},
+      {"<Parameter name=\"Maximum Solver Iterations\"", "<Parameter name=\"Maximum Solver Iteration\"",
+       "did you mean 'Maximum Solver Iterations'"},
+      {"<Parameter name=\"Maximum Solver Iterations\" type=\"int\" value=\"3\"/>",
+       "<Parameter name=\"Maximum Solver Iterations\" type=\"int\" value=\"3\"/><Parameter name=\"Kerf Preconditioner\" type=\"string\" value=\"RILUK\"/>",
+       "Solver/QuasiStatic/Kerf Preconditioner: RILUK needs the assembled tangent"},
+      {"<Parameter name=\"Maximum total load step reductions\" type=\"int\" value=\"2\"/>",
+       "<Parameter name=\"Maximum total load step reductions\" type=\"int\" value=\"2\"/><Parameter name=\"Adaptive output frequency\" type=\"bool\" value=\"true\"/>",
+       "not supported: Solver/QuasiStatic/Adaptive Load-Stepping/Adaptive output frequency = true"},
+  };
+  for (const auto& c : cases) {
+    TempDir dir;
+    kerf_test::write_file(dir.file("bar.xml"), replace_once(ok, c.from, c.to));
+    const auto r = run_kerf({"bar.xml"}, dir.path());
+    EXPECT_EQ(r.exit_code, 2) << c.expect << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << r.err;
+    EXPECT_FALSE(kerf_test::file_exists(dir.file("bar.e")));
+  }
+}
+
+}  // namespace
