@@ -176,7 +176,7 @@ set_tests_properties(regression.interrupt_quasi_static PROPERTIES LABELS "regres
 
 # Checkpoint/restart: runs stopped (shortened deck, SIGINT, kill -9, corrupted checkpoints) and
 # resumed equal uninterrupted runs, bit for bit on the same rank count (restart/run_restart.sh).
-foreach(scenario split interrupt kill_loop ranks corrupt refuse minutes contact rerun)
+foreach(scenario split interrupt kill_loop ranks corrupt refuse minutes contact implicit rerun)
   set(test regression.restart.${scenario})
   add_test(NAME ${test}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart/run_restart.sh ${scenario} $<TARGET_FILE:kerf>

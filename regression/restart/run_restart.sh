@@ -12,6 +12,8 @@
 #   refuse       checkpoints of another deck, mesh or format version are refused, naming which
 #   minutes      a wall-clock interval writes checkpoints
 #   contact      Peridigm's Contact_Perforation (contact + damage) split in two halves
+#   implicit     Peridigm's Compression_QS_3x2x2 (QuasiStatic) and CompressionImplicit_2x1x1
+#                (Implicit) split in two halves
 #   rerun        rerunning a finished deck does nothing; --fresh starts over
 set -u
 scenario=$1 kerf=$2 kerf_diff=$3 mpiexec=$4 work=$5
@@ -201,6 +203,27 @@ EOF
     run 1 perforation.xml 2> second.log || { cat second.log; fail "second half"; }
     grep -q "resuming from perforation.restart/checkpoint-" second.log || { cat second.log; fail "did not resume"; }
     same ../ref/Contact_Perforation.e Contact_Perforation.e
+    ;;
+  implicit)
+    # QuasiStatic: the first half is 10 of the 20 load steps (the same load-step size).
+    for case in Compression_QS_3x2x2 CompressionImplicit_2x1x1; do
+      src="$here/../peridigm/$case"
+      for d in ref_$case run_$case; do
+        mkdir -p $d
+        sed 's#<ParameterList>#<ParameterList>\n  <Parameter name="Restart" type="bool" value="true"/>#' "$src/$case.xml" > $d/$case.xml
+      done
+      (cd ref_$case && run 1 $case.xml) || fail "$case reference run"
+      (
+        cd run_$case
+        cp $case.xml full.xml
+        sed -i 's#name="Final Time" type="double" value="0.00005"#name="Final Time" type="double" value="0.000025"#; s#name="Number of Load Steps" type="int" value="20"#name="Number of Load Steps" type="int" value="10"#' $case.xml
+        run 1 $case.xml || fail "$case first half"
+        cp full.xml $case.xml
+        run 1 $case.xml 2> second.log || { cat second.log; fail "$case second half"; }
+        grep -q "resuming from" second.log || { cat second.log; fail "$case did not resume"; }
+      ) || exit 1
+      same ref_$case/$case.e run_$case/$case.e
+    done
     ;;
   minutes)
     # A wall-clock interval of 12 ms on a run of about a second: many checkpoints, none missed.

@@ -303,7 +303,15 @@ RunIdentity Simulation::identity() const {
     id.sections[name] = p.isSublist(name) ? fingerprint(p.sublist(name))
                                           : fnv1a(name.data(), name.size(), fingerprint(Teuchos::ParameterList()));
   }
-  for (const auto& sl : solvers_) id.solver_lists.push_back(fingerprint(p.sublist(sl.path), {"Final Time", "Verbose"}));
+  // A solver list may grow between runs: its end (Final Time, and a quasi-static list's Time
+  // Steps or Number of Load Steps) is left out of its fingerprint.
+  for (const auto& sl : solvers_) {
+    Teuchos::ParameterList list = p.sublist(sl.path);
+    for (auto it = list.begin(); it != list.end(); ++it)
+      if (list.isSublist(list.name(it)))
+        for (const char* end : {"Time Steps", "Number of Load Steps"}) list.sublist(list.name(it)).remove(end, false);
+    id.solver_lists.push_back(fingerprint(list, {"Final Time", "Verbose"}));
+  }
   id.mesh = mesh_fingerprint(scene_->cloud);
   id.points = static_cast<long long>(scene_->cloud.size());
   id.bonds = scene_->global_bonds;
@@ -635,7 +643,10 @@ void Simulation::run() {
   rc.comm = comm_;
   if (resume_ && scene_->tools) scene_->tools->resume_at(resume_->header.position.time);
   const int first_list = resume_ ? resume_->header.position.solver_index : 0;
-  if (resume_) rc.first_step = resume_->header.position.global_step - static_cast<int>(resume_->header.position.solver_step);
+  if (resume_) {
+    rc.first_step = resume_->header.position.global_step - static_cast<int>(resume_->header.position.solver_step);
+    rc.output_context.nonlinear_solver_iterations = resume_->header.position.nonlinear_iterations;
+  }
   for (size_t k = first_list; k < solvers_.size(); ++k) {
     rc.initial_time = solvers_[k].initial_time;
     rc.final_time = solvers_[k].final_time;

@@ -218,6 +218,8 @@ void write_checkpoint(const std::string& file, const Scene& s, const RunPosition
     nc_write(nc_put_att_int(nc.id, NC_GLOBAL, "global_step", NC_INT, 1, &pos.global_step), "writing", tmp);
     nc_write(nc_put_att_double(nc.id, NC_GLOBAL, "time", NC_DOUBLE, 1, &pos.time), "writing", tmp);
     nc_write(nc_put_att_double(nc.id, NC_GLOBAL, "dt", NC_DOUBLE, 1, &pos.dt), "writing", tmp);
+    nc_write(nc_put_att_longlong(nc.id, NC_GLOBAL, "nonlinear_iterations", NC_INT64, 1, &pos.nonlinear_iterations),
+             "writing", tmp);
     nc_write(nc_put_att_longlong(nc.id, NC_GLOBAL, "points", NC_INT64, 1, &identity.points), "writing", tmp);
     nc_write(nc_put_att_longlong(nc.id, NC_GLOBAL, "bonds", NC_INT64, 1, &identity.bonds), "writing", tmp);
     put_text(nc.id, "mesh_fingerprint", hex(identity.mesh), tmp);
@@ -328,6 +330,8 @@ CheckpointHeader read_checkpoint_header(const std::string& file) {
   nc_read(nc_get_att_int(nc.id, NC_GLOBAL, "global_step", &h.position.global_step), "the header", file);
   nc_read(nc_get_att_double(nc.id, NC_GLOBAL, "time", &h.position.time), "the header", file);
   nc_read(nc_get_att_double(nc.id, NC_GLOBAL, "dt", &h.position.dt), "the header", file);
+  nc_read(nc_get_att_longlong(nc.id, NC_GLOBAL, "nonlinear_iterations", &h.position.nonlinear_iterations), "the header",
+          file);
   nc_read(nc_get_att_longlong(nc.id, NC_GLOBAL, "points", &h.identity.points), "the header", file);
   nc_read(nc_get_att_longlong(nc.id, NC_GLOBAL, "bonds", &h.identity.bonds), "the header", file);
   try {
@@ -436,7 +440,8 @@ std::string checkpoint_mismatch(const CheckpointHeader& h, const RunIdentity& id
            std::to_string(id.solver_lists.size());
   for (int j = 0; j <= k; ++j)
     if (h.identity.solver_lists[j] != id.solver_lists[j])
-      return "solver list " + std::to_string(j + 1) + " differs (only its Final Time may change between runs)";
+      return "solver list " + std::to_string(j + 1) +
+             " differs (only its Final Time, Time Steps or Number of Load Steps may change between runs)";
   return "";
 }
 

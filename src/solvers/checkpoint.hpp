@@ -28,12 +28,14 @@ struct RunPosition {
   long long solver_step = 0;  // steps completed in that list
   int global_step = 0;        // steps over all lists (what output frequencies count)
   double time = 0;
-  double dt = 0;
+  double dt = 0;                       // explicit solvers' time step (0 for load steps)
+  long long nonlinear_iterations = 0;  // Newton iterations so far (the Nonlinear_Solver_Iterations output)
 };
 
 // What the checkpoint belongs to. Sections are the deck's top-level lists that define the
 // physics (all but Solver*, Output*, Restart, Verbose); solver lists are fingerprinted without
-// their Final Time, so a finished run can be extended by raising it (Peridigm's restart pattern).
+// their Final Time (and a quasi-static list's Time Steps and Number of Load Steps), so a finished
+// run can be extended by raising it (Peridigm's restart pattern).
 struct RunIdentity {
   std::map<std::string, std::uint64_t> sections;
   std::vector<std::uint64_t> solver_lists;

@@ -66,7 +66,13 @@ class Implicit : public Solver {
     BCState bc = s.bc_state();
     ImplicitSystem system(s, linear_);
     const bool log = s.rank == 0 && !rc.quiet;
-    if (rc.first_solver) {
+    // u, v and a of the last step are in the field store: a resumed list goes on from there.
+    const long long first = rc.resume ? rc.resume->solver_step + 1 : 1;
+    auto position = [&](long long step) {
+      return RunPosition{rc.solver_index, step, rc.first_step + static_cast<int>(step), t0 + step * dt, dt,
+                         rc.output_context.nonlinear_solver_iterations};
+    };
+    if (rc.first_solver && !rc.resume) {
       for (auto& c : s.conditions) c->apply_initial(bc, t0);
       s.set_current_position();
       timed_force(s, rc);
@@ -82,7 +88,7 @@ class Implicit : public Solver {
     std::vector<char> prescribed(n3);
     for (int q = 0; q < n3; ++q) mass[q] = vol[q / 3] * rho[q / 3] / bdt2;
     long long linear_total = 0;
-    for (long long step = 1; step <= nsteps; ++step) {
+    for (long long step = first; step <= nsteps; ++step) {
       const double t_old = t0 + (step - 1) * dt, t_new = t0 + step * dt;
       for (int q = 0; q < n3; ++q) {
         u2[q] = u[q] + dt * v[q] + 0.5 * dt * dt * (1.0 - 2.0 * beta_) * a[q];
@@ -125,13 +131,16 @@ class Implicit : public Solver {
       if (log)
         std::fprintf(stderr, "Implicit: step %d, t = %s: %d Newton iterations, residual %s\n", global_step,
                      fmt6(t_new).c_str(), iterations, fmt6(norm).c_str());
+      rc.checkpoints->step_completed(position(step), true);
       if (any_rank_interrupted(s.comm)) {
+        const std::string checkpoint = rc.checkpoints->write(position(step));  // before the extra record
         rc.write_outputs(global_step, t_new, true);
         throw Interrupted("interrupted after step " + std::to_string(step) + " of " + std::to_string(nsteps) + " (time " +
-                          fmt6(t_new) + " s); every output holds the state up to that step");
+                          fmt6(t_new) + " s); every output holds the state up to that step; checkpoint " + checkpoint);
       }
     }
-    rc.steps_taken += nsteps;
+    if (rc.checkpoints->enabled()) rc.checkpoints->write(position(nsteps));  // end of the list, as Peridigm
+    rc.steps_taken += nsteps - first + 1;
     rc.first_step += static_cast<int>(nsteps);
     if (log)
       std::fprintf(stderr, "Implicit: %lld steps, %lld Newton iterations, %lld linear iterations\n", nsteps,

@@ -128,9 +128,25 @@ class QuasiStatic : public Solver {
                                        : ("stiffness matrix with " + std::to_string(system.global_nonzeros()) + " nonzeros").c_str(),
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_start).count());
 
-    // Peridigm starts quasi-statics at rest.
-    std::fill(v, v + n3, 0.0);
-    if (rc.first_solver) {
+    // A resumed list continues from the checkpoint's load step: the deck's times after it remain
+    // (a halved step's midpoint is a time of its own; Reduce all remaining load steps is not
+    // replayed).
+    int converged_steps = 0;
+    if (rc.resume) {
+      const double at = rc.resume->time;
+      std::vector<double> rest{at};
+      for (double tk : times)
+        if (tk > at + 1e-12 * std::max(1.0, std::abs(at))) rest.push_back(tk);
+      times.swap(rest);
+      converged_steps = static_cast<int>(rc.resume->solver_step);
+    }
+    auto position = [&](double t_now) {
+      return RunPosition{rc.solver_index, converged_steps, rc.first_step + converged_steps, t_now, 0.0,
+                         rc.output_context.nonlinear_solver_iterations};
+    };
+    // Peridigm starts quasi-statics at rest (a resumed one keeps its last step's rate).
+    if (!rc.resume) std::fill(v, v + n3, 0.0);
+    if (rc.first_solver && !rc.resume) {
       for (auto& c : s.conditions) c->apply_initial(bc, times.front());
       std::fill(v, v + n3, 0.0);  // initial velocities too: a static solve has none
       s.set_current_position();
@@ -139,11 +155,11 @@ class QuasiStatic : public Solver {
       rc.write_outputs(rc.first_step, times.front());
     }
 
-    std::vector<double> du(n3), dir(n3), r(n3), rate(n3, 0.0), trial(n3);
+    std::vector<double> du(n3), dir(n3), r(n3), rate(v, v + n3), trial(n3);
     std::vector<char> prescribed(n3);
     std::vector<float> saved_damage;
     const bool has_damage_field = s.fields.has_bond_field(field::bond_damage);
-    int cuts_total = 0, cuts_this_step = 0, converged_steps = 0;
+    int cuts_total = 0, cuts_this_step = 0;
     long long linear_total = 0;
     std::string history;  // residual histories of the attempts of the current load step
     double t_prev = times.front();
@@ -159,7 +175,7 @@ class QuasiStatic : public Solver {
       for (auto& c : s.conditions) c->set_displacement_increment(bc, t_prev, t, du.data(), prescribed.data());
       double measure = residual(s, rc, t, du, prescribed, r);
       const double tolerance = step_tolerance(s, prescribed);
-      if (converged_steps > 0) {
+      if (converged_steps > 0) {  // Peridigm's predictor (a resumed run has its rate back)
         trial = du;
         for (int q = 0; q < n3; ++q)
           if (!prescribed[q]) trial[q] += rate[q] * dt;
@@ -260,13 +276,16 @@ class QuasiStatic : public Solver {
       cuts_this_step = 0;
       history.clear();
       t_prev = t;
+      rc.checkpoints->step_completed(position(t), true);
       if (any_rank_interrupted(s.comm)) {
+        const std::string checkpoint = rc.checkpoints->write(position(t));  // before the extra record
         rc.write_outputs(global_step, t, true);
         throw Interrupted("interrupted after load step " + std::to_string(converged_steps) + " (time " + fmt6(t) +
-                          " s); every output holds the state up to that step");
+                          " s); every output holds the state up to that step; checkpoint " + checkpoint);
       }
     }
-    rc.steps_taken += converged_steps;
+    if (rc.checkpoints->enabled()) rc.checkpoints->write(position(t_prev));  // end of the list, as Peridigm
+    rc.steps_taken += converged_steps - (rc.resume ? static_cast<int>(rc.resume->solver_step) : 0);
     rc.first_step += converged_steps;
     if (log)
       std::fprintf(stderr,
