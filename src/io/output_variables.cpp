@@ -121,19 +121,21 @@ OutputVariable damage() {
   return v;
 }
 
+// rho |v|^2 V / 2 of owned point i: Kinetic_Energy, and summed, Global_Kinetic_Energy.
+double kinetic_energy_of(const OutputContext& c, int i) {
+  const double* vel = c.fields->get(field::velocity) + 3 * i;
+  return 0.5 * c.fields->get(field::density)[i] * c.fields->get(field::volume)[i] *
+         (vel[0] * vel[0] + vel[1] * vel[1] + vel[2] * vel[2]);
+}
+
 OutputVariable kinetic_energy() {
   OutputVariable v;
   v.name = "Global_Kinetic_Energy";
   v.kind = Kind::Global;
   v.doc = "sum over points of rho |v|^2 V / 2 (J)";
   v.compute = [](const OutputContext& c, double* out) {
-    const double* vel = c.fields->get(field::velocity);
-    const double* rho = c.fields->get(field::density);
-    const double* vol = c.fields->get(field::volume);
     double e = 0;
-    for (int i = 0; i < c.dec->num_owned; ++i)
-      e += 0.5 * rho[i] * vol[i] *
-           (vel[3 * i] * vel[3 * i] + vel[3 * i + 1] * vel[3 * i + 1] + vel[3 * i + 2] * vel[3 * i + 2]);
+    for (int i = 0; i < c.dec->num_owned; ++i) e += kinetic_energy_of(c, i);
     *out = e;
   };
   return v;
@@ -145,12 +147,7 @@ OutputVariable point_kinetic_energy() {
   v.name = "Kinetic_Energy";
   v.doc = "kinetic energy of the point, rho |v|^2 V / 2 (J)";
   v.compute = [](const OutputContext& c, double* out) {
-    const double* vel = c.fields->get(field::velocity);
-    const double* rho = c.fields->get(field::density);
-    const double* vol = c.fields->get(field::volume);
-    for (int i = 0; i < c.dec->num_owned; ++i)
-      out[i] = 0.5 * rho[i] * vol[i] *
-               (vel[3 * i] * vel[3 * i] + vel[3 * i + 1] * vel[3 * i + 1] + vel[3 * i + 2] * vel[3 * i + 2]);
+    for (int i = 0; i < c.dec->num_owned; ++i) out[i] = kinetic_energy_of(c, i);
   };
   return v;
 }
