@@ -16,6 +16,7 @@ R = 0.2159  # disc radius (m)
 
 VARIANTS = {
     # dx, block (lx, ly, lz), output every
+    "tiny": dict(dx=0.020, lx=0.20, ly=0.12, lz=0.08, outfreq=50),
     "coarse": dict(dx=0.010, lx=0.20, ly=0.20, lz=0.08, outfreq=200),
     "medium": dict(dx=0.0075, lx=0.30, ly=0.24, lz=0.09, outfreq=300),
     "full": dict(dx=0.005, lx=0.40, ly=0.40, lz=0.15, outfreq=500),
@@ -24,6 +25,7 @@ VARIANTS = {
 CSM = {3: (121, 170), 4: (133, 187), 6: (152, 213), 7: (160, 224)}
 
 DAMAGE = {
+    "none": None,  # elastic rock, for checking the set-up
     # The paper's model: one critical stretch (calibrated, about UCS/E).
     "tension": '    Rock Failure:\n      Damage Model: "Critical Stretch"\n      Critical Stretch: 0.0022\n',
     # Kerf's: crushing under the tip as well (not calibrated: 4.5 times the tensile value).
@@ -42,13 +44,16 @@ def deck(variant, pen_mm, speed, damage):
     text = open(os.path.join(HERE, "lcm_template.yaml")).read()
     nx, ny, nz = (round(v[k] / dx) for k in ("lx", "ly", "lz"))
     subs = {
-        "DAMAGE\n": DAMAGE[damage], "HALFLY": repr(v["ly"] / 2), "HALFDX": repr(dx / 2),
+        "DAMAGE\n": DAMAGE[damage] or "", "HALFLY": repr(v["ly"] / 2), "HALFDX": repr(dx / 2),
         "LX": repr(v["lx"]), "LY": repr(v["ly"]), "LZ": repr(v["lz"]),
         "NX": str(nx), "NY": str(ny), "NZ": str(nz), "HORIZON": repr(3.2 * dx),
         "SEARCH": repr(0.9 * dx), "CONTACT": repr(0.6 * dx),
         "PEN": repr(p), "SPEED": repr(speed), "X0": repr(x0), "FINAL": repr(travel / speed),
         "KPEN": "%.3e" % (10 * 29.8e9 / dx ** 2), "OUTFREQ": str(v["outfreq"]),
     }
+    if DAMAGE[damage] is None:
+        text = text.replace("  Damage Models:\nDAMAGE", "").replace('      Damage Model: "Rock Failure"\n', "")
+        del subs["DAMAGE\n"]
     for k in sorted(subs, key=len, reverse=True):  # longer names first (HALFLY before LY)
         text = text.replace(k, subs[k])
     return text, x0, travel
