@@ -30,7 +30,8 @@ class Implicit : public Solver {
         .optional_string("Kerf Preconditioner", "Jacobi", "preconditioner of the CG solves: Jacobi, RILUK (assembled only) or None",
                          {"Jacobi", "RILUK", "None"})
         .optional_string("Kerf Tangent", "Matrix-Free",
-                         "Matrix-Free: the analytic K applied in O(bonds) per product (3x3 block Jacobi); Assembled: a CrsMatrix "
+                         "Matrix-Free: the analytic K applied in O(bonds) per product (3x3 block Jacobi; finite-difference products "
+                         "when a material has no analytic tangent); Assembled: a CrsMatrix "
                          "(O(neighbors^2) entries per point for LPS); Finite Difference: one force evaluation per product (any material)",
                          {"Matrix-Free", "Assembled", "Finite Difference"})
         .optional_bool("Verbose", false, "log every Newton iteration's residual");

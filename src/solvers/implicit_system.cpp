@@ -286,8 +286,13 @@ ImplicitSystem::ImplicitSystem(Scene& s, const LinearSolverOptions& options) : i
   m.options = options;
   bool all_analytic = true;
   for (const auto& b : s.blocks) all_analytic = all_analytic && b.material->has_tangent();
-  if (!all_analytic && !m.options.finite_difference)
-    throw RunError("a material of this deck has no analytic tangent: use 'Kerf Tangent' = 'Finite Difference'");
+  // Peridigm differentiates any material numerically; matrix-free, so does Kerf when a material
+  // has no analytic tangent. An assembled tangent needs the analytic one.
+  if (!all_analytic && !m.options.finite_difference) {
+    if (!m.options.matrix_free)
+      throw RunError("a material of this deck has no analytic tangent: use 'Kerf Tangent' = 'Matrix-Free' or 'Finite Difference'");
+    m.options.finite_difference = true;
+  }
   m.analytic_diagonal = all_analytic;
   m.comm = Teuchos::rcp(new Teuchos::MpiComm<int>(s.comm));
   m.num_owned = s.dec.num_owned;

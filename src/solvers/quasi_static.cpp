@@ -54,7 +54,8 @@ class QuasiStatic : public Solver {
                          "preconditioner of the linear solves: Jacobi (3x3 blocks matrix-free, Ifpack2's assembled), RILUK (ILU(0), assembled only; falls back to Jacobi if it breaks down) or None",
                          {"Jacobi", "RILUK", "None"})
         .optional_string("Kerf Tangent", "Matrix-Free",
-                         "Matrix-Free: the analytic K applied in O(bonds) per product (3x3 block Jacobi); Assembled: a CrsMatrix "
+                         "Matrix-Free: the analytic K applied in O(bonds) per product (3x3 block Jacobi; finite-difference products "
+                         "when a material has no analytic tangent); Assembled: a CrsMatrix "
                          "(O(neighbors^2) entries per point for LPS); Finite Difference: one force evaluation per product (any material)",
                          {"Matrix-Free", "Assembled", "Finite Difference"})
         .optional_double("Damped Newton Diagonal Scale Factor", 1.0001, "", "accepted at its default only (Kerf halves the load step instead of damping)")
