@@ -115,7 +115,11 @@ if(KERF_PVBATCH AND KERF_XVFB_RUN)
            COMMAND bash ${pv} $<TARGET_FILE:kerf> ${KERF_MPIEXEC} 2 ${CMAKE_CURRENT_BINARY_DIR}/runs/paraview/parallel
                    ${CMAKE_CURRENT_SOURCE_DIR}/peridigm/WaveInBar/WaveInBar.xml WaveInBar.e 525 12
                    Displacement,Velocity,Force_Density Element_Id,Proc_Num,Dilatation,Weighted_Volume,Damage,Number_Of_Neighbors -)
-  set_tests_properties(paraview.default_scene paraview.parallel_run PROPERTIES LABELS "regression;paraview" TIMEOUT 600)
+  add_test(NAME paraview.after_kill_9
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paraview/run_kill_check.sh $<TARGET_FILE:kerf>
+                   ${CMAKE_CURRENT_BINARY_DIR}/runs/paraview/after_kill_9 ${CMAKE_CURRENT_SOURCE_DIR}/long_ring.yaml
+                   expanding_ring.e 6120 Displacement,Velocity Damage,Dilatation,Number_Of_Neighbors)
+  set_tests_properties(paraview.default_scene paraview.parallel_run paraview.after_kill_9 PROPERTIES LABELS "regression;paraview" TIMEOUT 600)
   set_tests_properties(paraview.parallel_run PROPERTIES PROCESSORS 2)
 else()
   message(STATUS "ParaView checks skipped: pvbatch or xvfb-run not found (scripts/test.sh installs paraview, python3-paraview and xvfb)")
@@ -176,7 +180,7 @@ set_tests_properties(regression.interrupt_quasi_static PROPERTIES LABELS "regres
 
 # Checkpoint/restart: runs stopped (shortened deck, SIGINT, kill -9, corrupted checkpoints) and
 # resumed equal uninterrupted runs, bit for bit on the same rank count (restart/run_restart.sh).
-foreach(scenario split interrupt kill_loop ranks corrupt refuse minutes contact implicit rerun)
+foreach(scenario split interrupt terminate kill_loop ranks corrupt refuse minutes contact implicit rerun)
   set(test regression.restart.${scenario})
   add_test(NAME ${test}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart/run_restart.sh ${scenario} $<TARGET_FILE:kerf>

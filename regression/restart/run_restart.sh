@@ -6,6 +6,7 @@
 # usage: run_restart.sh SCENARIO KERF KERF_DIFF MPIEXEC WORKDIR
 #   split        Peridigm's pattern: run to a lower Final Time, then run the full deck (resumes)
 #   interrupt    SIGINT mid-run (exit 4, "resume with"), then --restart
+#   terminate    the same with SIGTERM (what a batch system sends at the end of a job)
 #   kill_loop    kill -9 at random moments, rerunning the same command until it finishes
 #   ranks        2 ranks to half, resumed on 1 and on 3 ranks; 2 ranks split on 2 ranks
 #   corrupt      the newest checkpoint truncated / damaged: the previous one is used
@@ -55,7 +56,8 @@ case "$scenario" in
     run 1 ring.yaml 2> second.log || { cat second.log; fail "second half"; }
     same ../ref/ring.e ring.e
     ;;
-  interrupt)
+  interrupt|terminate)
+    signal=INT; [ "$scenario" = terminate ] && signal=TERM
     reference ref 1 "$long"
     make_deck run "$long" && cd run
     "$kerf" ring.yaml --quiet 2> first.log &
@@ -66,11 +68,11 @@ case "$scenario" in
       sleep 0.05
     done
     sleep 0.3
-    kill -INT $pid
+    kill -$signal $pid
     wait $pid
     rc=$?
     cat first.log
-    [ $rc -eq 4 ] || fail "expected exit code 4 after SIGINT, got $rc"
+    [ $rc -eq 4 ] || fail "expected exit code 4 after SIG$signal, got $rc"
     grep -q "resume with: .*--restart" first.log || fail "no line saying how to resume"
     grep -q "checkpoint checkpoints/checkpoint-" first.log || fail "no checkpoint named"
     run 1 ring.yaml --restart 2> second.log || { cat second.log; fail "resumed run"; }
