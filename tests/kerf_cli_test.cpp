@@ -3,6 +3,8 @@
 #include "test_support.hpp"
 
 #include <exodusII.h>
+#include <algorithm>
+#include <cmath>
 #include <gtest/gtest.h>
 
 using kerf_test::replace_once;
@@ -166,4 +168,48 @@ TEST(KerfCli, OutputWindowAndFrequency) {
   ASSERT_EQ(t2.size(), 2u);  // steps 0 and 2; the last step (3) is not forced, as in Peridigm
   EXPECT_DOUBLE_EQ(t2[0], 0.0);
   EXPECT_DOUBLE_EQ(t2[1], 2e-5);
+}
+
+// Block_Data on a vector: the internal forces of a free body sum to zero (Newton's third law),
+// while the sum of their magnitudes does not; Minimum/Maximum of a scalar bracket its values.
+TEST(KerfCli, BlockDataOfAVectorSumsInternalForcesToZero) {
+  TempDir dir;
+  std::string deck = kerf_test::valid_yaml_deck("blockdata");
+  deck = replace_once(deck, "  Solver:\n", R"(  Compute Class Parameters:
+    Total Force:
+      Compute Class: "Block_Data"
+      Calculation Type: "Sum"
+      Block: "block_1"
+      Variable: "Force"
+      Output Label: "Total_Force"
+    Largest Dilatation:
+      Compute Class: "Block_Data"
+      Calculation Type: "Maximum"
+      Block: "block_1"
+      Variable: "Dilatation"
+      Output Label: "Max_Dilatation"
+  Solver:
+)");
+  deck = replace_once(deck, "      Dilatation: true\n",
+                      "      Dilatation: true\n      Force: true\n      Total_Force: true\n      Max_Dilatation: true\n");
+  kerf_test::write_file(dir.file("deck.yaml"), deck);
+  const auto r = run_kerf({"deck.yaml", "--quiet"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  int cpu = 8, io = 0;
+  float version = 0;
+  const int exo = ex_open(dir.file("blockdata.e").c_str(), EX_READ, &cpu, &io, &version);
+  ASSERT_GE(exo, 0);
+  int nglobal = 0;
+  ex_get_variable_param(exo, EX_GLOBAL, &nglobal);
+  ASSERT_EQ(nglobal, 4);  // Total_ForceX, Y, Z, Max_Dilatation
+  std::vector<double> g(4), fx(4);
+  const int last = static_cast<int>(ex_inquire_int(exo, EX_INQ_TIME));
+  ex_get_var(exo, last, EX_GLOBAL, 1, 0, 4, g.data());
+  ex_get_var(exo, last, EX_NODAL, 4, 1, 4, fx.data());  // ForceX: nodal variables DisplacementX, Y, Z, ForceX, ...
+  ex_close(exo);
+  double largest = 0;
+  for (double f : fx) largest = std::max(largest, std::fabs(f));
+  EXPECT_GT(largest, 0.0);
+  EXPECT_LT(std::fabs(g[0]), 1e-12 * largest) << "sum of internal forces " << g[0] << ", largest " << largest;
+  EXPECT_GT(g[3], 0.0);  // the bar stretches: some dilatation is positive
 }

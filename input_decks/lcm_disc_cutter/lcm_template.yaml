@@ -34,6 +34,7 @@ DAMAGE
       Horizon: HORIZON
   Contact:
     Search Radius: SEARCH
+    Broken Bonds: "Touch"
     Models:
       Fragments:
         Contact Model: "Short Range Force"

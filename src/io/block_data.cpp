@@ -12,7 +12,7 @@ ComponentSpec block_data_spec() {
       .required_string("Compute Class", "the compute class", {"Block_Data"})
       .required_string("Calculation Type", "how the block's values combine", {"Sum", "Minimum", "Maximum"})
       .required_string("Block", "a mesh block name")
-      .required_string("Variable", "a scalar point (element) output variable, e.g. Stored_Elastic_Energy")
+      .required_string("Variable", "a point output variable (scalar or vector), e.g. Stored_Elastic_Energy or Force")
       .required_string("Output Label", "the name of the global variable written");
 }
 
@@ -30,8 +30,8 @@ std::vector<DeckOutputVariable> read_compute_classes(Teuchos::ParameterList& lis
     if (!base)
       throw DeckError(join_path(p, "Variable"), "unknown output variable '" + var_name + "'" +
                                                     did_you_mean_hint(var_name, OutputCatalogue::instance().names()));
-    if (base->kind != OutputVariable::Kind::Element || base->components != 1)
-      throw DeckError(join_path(p, "Variable"), "'" + var_name + "' is not a scalar point variable");
+    if (base->kind == OutputVariable::Kind::Global)
+      throw DeckError(join_path(p, "Variable"), "'" + var_name + "' is a global variable, not a point variable");
     DeckOutputVariable d;
     d.block_name = get_string(l, "Block", p);
     d.block_path = join_path(p, "Block");
@@ -39,6 +39,7 @@ std::vector<DeckOutputVariable> read_compute_classes(Teuchos::ParameterList& lis
     OutputVariable& v = d.variable;
     v.name = get_string(l, "Output Label", p);
     v.kind = OutputVariable::Kind::Global;
+    v.components = base->components;  // a vector's sum is a vector (Output LabelX, Y, Z)
     v.doc = type + " of " + var_name + " over " + d.block_name;
     v.declares = base->declares;
     v.requires_fields = base->requires_fields;
@@ -48,16 +49,19 @@ std::vector<DeckOutputVariable> read_compute_classes(Teuchos::ParameterList& lis
     const auto point_values = base->compute;
     const auto reduce = v.reduce;
     const std::shared_ptr<int> block = d.block;
-    v.compute = [point_values, reduce, block](const OutputContext& c, double* out) {
-      std::vector<double> values(c.dec->num_owned);
+    const int nc = base->components;
+    v.compute = [point_values, reduce, block, nc](const OutputContext& c, double* out) {
+      std::vector<double> values(static_cast<size_t>(c.dec->num_owned) * nc);
       point_values(c, values.data());
       const int first = c.dec->block_begin[*block], last = c.dec->block_begin[*block + 1];
-      double r = reduce == OutputVariable::Reduce::Sum ? 0.0 : reduce == OutputVariable::Reduce::Min ? INFINITY : -INFINITY;
-      for (int i = first; i < last; ++i)
-        r = reduce == OutputVariable::Reduce::Sum ? r + values[i]
-            : reduce == OutputVariable::Reduce::Min ? std::min(r, values[i])
-                                                    : std::max(r, values[i]);
-      *out = r;
+      for (int k = 0; k < nc; ++k) {
+        double r = reduce == OutputVariable::Reduce::Sum ? 0.0 : reduce == OutputVariable::Reduce::Min ? INFINITY : -INFINITY;
+        for (int i = first; i < last; ++i) {
+          const double x = values[static_cast<size_t>(i) * nc + k];
+          r = reduce == OutputVariable::Reduce::Sum ? r + x : reduce == OutputVariable::Reduce::Min ? std::min(r, x) : std::max(r, x);
+        }
+        out[k] = r;
+      }
     };
     out.push_back(std::move(d));
   }

@@ -1,8 +1,8 @@
 #pragma once
 // Peridigm's `Compute Class Parameters` list: deck-defined global output variables. Kerf has
 // `Block_Data` (the sum, minimum or maximum of a point variable over one mesh block, written as a
-// global variable named by `Output Label`), the compute class Peridigm's decks use for
-// per-block energies. Other compute classes are refused as not supported.
+// global variable named by `Output Label`; a vector's as Output LabelX, Y, Z, componentwise), the
+// compute class Peridigm's decks use for per-block energies and reaction forces. Other compute classes are refused as not supported.
 #include "io/output_variables.hpp"
 
 #include <Teuchos_ParameterList.hpp>

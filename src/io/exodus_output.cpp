@@ -46,7 +46,7 @@ void ExodusOutput::prepare(const PointCloud& cloud, MPI_Comm comm) {
   for (const auto* v : vars_) {
     if (v->kind == OutputVariable::Kind::Nodal) num_nodal_ += v->components;
     else if (v->kind == OutputVariable::Kind::Element) num_element_ += v->components;
-    else ++num_global_;
+    else num_global_ += v->components;
   }
   if (rank_ != 0) return;
   // File order: by block, then by id (element blocks are contiguous in Exodus).
@@ -257,13 +257,13 @@ void ExodusOutput::write(int step, double time, const OutputContext& ctx, bool f
   int nodal_index = 0, element_index = 0;
   for (const auto* v : vars_) {
     if (v->kind == OutputVariable::Kind::Global) {
-      double mine = 0, all = 0;
-      v->compute(ctx, &mine);
+      std::vector<double> mine(v->components, 0.0), all(v->components, 0.0);
+      v->compute(ctx, mine.data());
       const MPI_Op op = v->reduce == OutputVariable::Reduce::Min   ? MPI_MIN
                         : v->reduce == OutputVariable::Reduce::Max ? MPI_MAX
                                                                    : MPI_SUM;
-      MPI_Reduce(&mine, &all, 1, MPI_DOUBLE, op, 0, comm_);
-      globals.push_back(all);
+      MPI_Reduce(mine.data(), all.data(), v->components, MPI_DOUBLE, op, 0, comm_);
+      globals.insert(globals.end(), all.begin(), all.end());
       continue;
     }
     local.assign(static_cast<size_t>(owned) * v->components, 0.0);

@@ -32,8 +32,8 @@ struct OutputVariable {
   std::vector<FieldSpec> declares;    // fields to declare when requested (produced by a model)
   std::vector<std::string> requires_fields;  // fields that must exist (produced elsewhere)
   std::string doc;
-  // Nodal/Element: fill components * num_owned values. Global: fill one value, this rank's part,
-  // combined over ranks by `reduce`.
+  // Nodal/Element: fill components * num_owned values. Global: fill `components` values, this
+  // rank's part, combined over ranks by `reduce` (3 components: written NameX, NameY, NameZ).
   std::function<void(const OutputContext&, double* out)> compute;
   enum class Reduce { Sum, Min, Max };
   Reduce reduce = Reduce::Sum;
