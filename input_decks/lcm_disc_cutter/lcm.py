@@ -1,10 +1,14 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """The LCM penetration sweep: writes decks from lcm_template.yaml, runs kerf, reduces the disc's
 force history (Kerf's lcm_Disc.csv) to mean normal and rolling forces over the steady part of the
 cut, and plots them against penetration beside the CSM-model band of ../../../shared/REFERENCE.md.
 
-  python3 lcm.py [--variant coarse|full] [--pen 3 4 6 7] [--speed 10] [--kerf build/kerf]
-                 [--np 1] [--out results/coarse] [--damage tension|tension-compression]
+  /usr/bin/python3 lcm.py [--variant tiny|coarse|medium|full] [--pen 3 4 6 7] [--speed 10]
+                 [--kerf build/kerf] [--np 1] [--out results/coarse]
+                 [--damage tension|tension-compression|none] [--no-plot | --plot-only]
+
+The plots need Debian's python3-matplotlib (scripts/setup.sh --bench-tools installs it), hence
+/usr/bin/python3 rather than another python3 on the PATH.
 
 Writes OUT/sweep.csv (penetration, mean normal, mean rolling, their standard deviations, run
 time), OUT/lcm_forces.png and OUT/lcm_force_time.png; each run's files stay in OUT/p<P>/.
@@ -85,11 +89,19 @@ def main():
     a.add_argument("--damage", default="tension", choices=sorted(DAMAGE))
     a.add_argument("--out", default=None)
     a.add_argument("--no-plot", action="store_true")
+    a.add_argument("--plot-only", action="store_true", help="plot OUT/sweep.csv and the runs' histories again")
     args = a.parse_args()
     out = args.out or os.path.join(HERE, "results", args.variant)
     os.makedirs(out, exist_ok=True)
     v = VARIANTS[args.variant]
     results, histories = [], {}
+    if args.plot_only:
+        results = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(open(os.path.join(out, "sweep.csv")))]
+        for r in results:
+            pen = r["penetration_mm"]
+            histories[pen] = list(csv.DictReader(open(os.path.join(out, "p%g" % pen, "lcm_Disc.csv"))))
+        plot(results, histories, out, args, v)
+        return
     for pen in args.pen:
         run = os.path.join(out, "p%g" % pen)
         os.makedirs(run, exist_ok=True)
@@ -117,9 +129,16 @@ def main():
         w = csv.DictWriter(f, fieldnames=list(results[0]))
         w.writeheader()
         w.writerows(results)
-    if args.no_plot:
-        return
-    import matplotlib
+    if not args.no_plot:
+        plot(results, histories, out, args, v)
+
+
+def plot(results, histories, out, args, v):
+    try:
+        import matplotlib
+    except ImportError:
+        sys.exit("lcm.py: the plots need python3-matplotlib (Debian's, for /usr/bin/python3): "
+                 "scripts/setup.sh --bench-tools installs it; the numbers are in " + os.path.join(out, "sweep.csv"))
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(6, 4.2))
