@@ -239,3 +239,39 @@ TEST(QuasiStatic, BadListsAreDeckErrors) {
 }
 
 }  // namespace
+
+// Initialize Predictor From Previous Solver: under a steady ramp, the second quasi-static list's
+// first load step starts from the rate the first list ended with, and needs fewer Newton
+// iterations than starting from rest.
+TEST(QuasiStatic, PredictorFromThePreviousSolverList) {
+  auto newton_in_second_list = [](bool predictor) {
+    TempDir dir;
+    std::string deck = replace_once(kDeck, "TOLERANCE", "1.0e-6");
+    deck = replace_once(deck, "if(t&lt;1.5){value=0.0;} else{value=0.001;}", "0.0005*t");
+    const std::string second = std::string(R"(  <ParameterList name="Solver 2">
+    <Parameter name="Initial Time" type="double" value="2.0"/>
+    <Parameter name="Final Time" type="double" value="3.0"/>
+    <Parameter name="Initialize Predictor From Previous Solver" type="bool" value=")") +
+                               (predictor ? "true" : "false") + R"("/>
+    <ParameterList name="QuasiStatic">
+      <Parameter name="Time Steps" type="string" value="2 3"/>
+      <Parameter name="Absolute Tolerance" type="double" value="1.0e-6"/>
+      <Parameter name="Maximum Solver Iterations" type="int" value="10"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Output">)";
+    deck = replace_once(deck, "  <ParameterList name=\"Output\">", second);
+    deck = replace_once(deck, "<Parameter name=\"Maximum Solver Iterations\" type=\"int\" value=\"3\"/>",
+                        "<Parameter name=\"Maximum Solver Iterations\" type=\"int\" value=\"10\"/>");
+    kerf_test::write_file(dir.file("bar.xml"), deck);
+    const auto r = run_kerf({"bar.xml", "--quiet"}, dir.path());
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const Records rec = read_records(dir.file("bar.e"));
+    EXPECT_EQ(rec.times.size(), 4u);
+    return rec.iterations.size() == 4 ? rec.iterations[3] - rec.iterations[2] : -1.0;
+  };
+  const double with = newton_in_second_list(true), without = newton_in_second_list(false);
+  EXPECT_GE(with, 0.0);
+  EXPECT_LT(with, without) << "Newton iterations of the second list's step: " << with << " with the predictor, "
+                           << without << " without";
+}

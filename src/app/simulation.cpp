@@ -106,7 +106,9 @@ ComponentSpec solver_list_spec() {
   s.optional_bool("Verbose", false, "accepted for Peridigm decks")
       .required_double("Initial Time", "s", "time at the start of this solver list")
       .required_double("Final Time", "s", "time at the end of this solver list")
-      .optional_bool("Initialize Predictor From Previous Solver", false, "accepted (explicit solvers need no predictor)")
+      .optional_bool("Initialize Predictor From Previous Solver", false,
+                     "quasi-static lists: the first load step's predictor is the rate the previous list ended with "
+                     "(explicit lists need no predictor)")
       .optional_string("Peridigm Preconditioner", "Full Tangent",
                        "accepted for NOXQuasiStatic decks (Kerf preconditions with its own block Jacobi)",
                        {"Full Tangent", "Block 3x3", "None"});
@@ -225,6 +227,7 @@ void Simulation::build_solvers_and_outputs() {
     sl.path = name;
     sl.initial_time = get_double(s, "Initial Time", name);
     sl.final_time = get_double(s, "Final Time", name);
+    sl.initialize_predictor = get_bool(s, "Initialize Predictor From Previous Solver", name);
     if (!(sl.final_time > sl.initial_time))
       throw DeckError(join_path(name, "Final Time"), "value " + format_number(sl.final_time) +
                                                          " must be greater than Initial Time " +
@@ -652,6 +655,7 @@ void Simulation::run() {
     rc.final_time = solvers_[k].final_time;
     rc.first_solver = k == 0;
     rc.solver_index = static_cast<int>(k);
+    rc.initialize_predictor = solvers_[k].initialize_predictor && k > 0;
     rc.resume = resume_ && static_cast<int>(k) == first_list ? &resume_->header.position : nullptr;
     solvers_[k].solver->run(*scene_, rc);
   }

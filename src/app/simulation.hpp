@@ -41,6 +41,7 @@ class Simulation {
     std::string path;
     std::unique_ptr<Solver> solver;
     double initial_time = 0, final_time = 0;
+    bool initialize_predictor = false;
   };
   struct OutputList {
     std::string file;

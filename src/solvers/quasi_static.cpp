@@ -145,7 +145,11 @@ class QuasiStatic : public Solver {
       return RunPosition{rc.solver_index, converged_steps, rc.first_step + converged_steps, t_now, 0.0,
                          rc.output_context.nonlinear_solver_iterations};
     };
-    // Peridigm starts quasi-statics at rest (a resumed one keeps its last step's rate).
+    // Peridigm starts quasi-statics at rest (a resumed one keeps its last step's rate); with
+    // Initialize Predictor From Previous Solver, the previous list's final velocity becomes the
+    // first load step's predictor.
+    const std::vector<double> previous_rate(v, v + n3);
+    const bool use_previous_rate = rc.initialize_predictor && !rc.resume;
     if (!rc.resume) std::fill(v, v + n3, 0.0);
     if (rc.first_solver && !rc.resume) {
       for (auto& c : s.conditions) c->apply_initial(bc, times.front());
@@ -156,7 +160,8 @@ class QuasiStatic : public Solver {
       rc.write_outputs(rc.first_step, times.front());
     }
 
-    std::vector<double> du(n3), dir(n3), r(n3), rate(v, v + n3), trial(n3);
+    std::vector<double> du(n3), dir(n3), r(n3), rate(use_previous_rate ? previous_rate : std::vector<double>(v, v + n3)),
+        trial(n3);
     std::vector<char> prescribed(n3);
     std::vector<float> saved_damage;
     const bool has_damage_field = s.fields.has_bond_field(field::bond_damage);
@@ -176,7 +181,7 @@ class QuasiStatic : public Solver {
       for (auto& c : s.conditions) c->set_displacement_increment(bc, t_prev, t, du.data(), prescribed.data());
       double measure = residual(s, rc, t, du, prescribed, r);
       const double tolerance = step_tolerance(s, prescribed);
-      if (converged_steps > 0) {  // Peridigm's predictor (a resumed run has its rate back)
+      if (converged_steps > 0 || use_previous_rate) {  // Peridigm's predictor (a resumed run has its rate back)
         trial = du;
         for (int q = 0; q < n3; ++q)
           if (!prescribed[q]) trial[q] += rate[q] * dt;

@@ -20,6 +20,7 @@ struct RunControl {
   double initial_time = 0, final_time = 0;
   bool first_solver = true;    // apply initial conditions and write the initial record
   int solver_index = 0;        // this list's place in the deck (checkpoints record it)
+  bool initialize_predictor = false;  // start a quasi-static list's predictor from the current velocity
   Checkpointer* checkpoints = nullptr;  // always set by the app; writes only when asked
   // Set when this list continues from a checkpoint: the scene's state is already restored; the
   // solver goes on after resume->solver_step with the checkpoint's time step.
