@@ -26,7 +26,7 @@ import sys
 import tempfile
 import time
 
-BENCH_DIR = os.path.dirname(os.path.abspath(__file__))
+BENCH_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 REPO = os.path.dirname(BENCH_DIR)
 
 # Peridigm 1.5 on this machine kind (/work/shared/REFERENCE.md, "Peridigm on this machine kind").
@@ -164,11 +164,11 @@ def others_busy(sample_s=1.0):
     return (cpu_busy_seconds() - b0) / (time.monotonic() - t0)
 
 
-def wait_for_quiet(max_wait_s, threshold=0.3):
+def wait_for_quiet(max_wait_s, threshold=0.3, sample_s=1.0):
     """Wait (at most max_wait_s) until other processes use under `threshold` CPUs; returns
     (CPUs busy in the last sample, seconds waited)."""
     start = time.monotonic()
-    busy = others_busy()
+    busy = others_busy(sample_s)
     while busy > threshold and time.monotonic() - start < max_wait_s:
         time.sleep(2.0)
         busy = others_busy()
@@ -198,13 +198,21 @@ class Runner:
                 break
         return rows
 
-    def run(self, bench, case, deck_text, ranks=1, repeat=1, extra=None):
+    def run(self, bench, case, deck_text, ranks=1, repeat=1, extra=None, files=None, analyze=None, wait=True,
+            quiet=False):
+        """One kerf run of deck_text (plus `files`: name -> text, written beside the deck). `analyze`,
+        when given, is called as analyze(work_dir, rc, stderr_text) before the Exodus outputs are
+        deleted; its dict goes into row["analysis"]. wait=False skips the load wait (for runs whose
+        figure is not a time). rc is in row["rc"]."""
         self.count += 1
         work = os.path.join(self.tmp, "%03d_%s_%s_np%d_r%d" % (self.count, bench, case, ranks, repeat))
         os.makedirs(work)
         deck = os.path.join(work, "deck.yaml")
         with open(deck, "w") as f:
             f.write(deck_text)
+        for name, text in (files or {}).items():
+            with open(os.path.join(work, name), "w") as fh:
+                fh.write(text)
         cmd = []
         if self.gnu_time:
             cmd += [self.gnu_time, "-v"]
@@ -216,9 +224,10 @@ class Runner:
         if extra:
             row.update(extra)
         row["load_before"] = "%.2f" % os.getloadavg()[0]
-        sys.stderr.write("  [%s] %-22s np=%d rep=%d ... " % (bench, case, ranks, repeat))
-        sys.stderr.flush()
-        busy, waited = wait_for_quiet(self.max_wait)
+        if not quiet:
+            sys.stderr.write("  [%s] %-22s np=%d rep=%d ... " % (bench, case, ranks, repeat))
+            sys.stderr.flush()
+        busy, waited = wait_for_quiet(self.max_wait if wait else 0.0, sample_s=1.0 if wait else 0.05)
         row["others_cpus_before"], row["waited_s"] = round(busy, 2), round(waited, 1)
         busy0, child0 = cpu_busy_seconds(), children_cpu_seconds()
         start = time.monotonic()
@@ -237,16 +246,28 @@ class Runner:
         row["wall_s"] = "%.3f" % wall
         self.log.write("=== %s\n$ %s\n--- rc %d, %.3f s\n%s\n%s\n" % (work, " ".join(cmd), rc, wall, out, err))
         self.log.flush()
+        row["rc"] = rc
+        row["stderr"] = err
+        row["work"] = work
+        if analyze is not None:
+            try:
+                row["analysis"] = analyze(work, rc, err)
+            except Exception as ex:  # an analysis failure is reported, not fatal to the suite
+                row["analysis"] = {"analysis_error": "%s: %s" % (type(ex).__name__, ex)}
         # Outputs stay in the temp dir; remove the bulky ones right away.
         for name in os.listdir(work):
             if name.endswith(".e"):
                 os.remove(os.path.join(work, name))
         text = err + "\n" + out
+        md = RE_DT.search(text)
+        if md:
+            row["dt_s"], row["stable_dt_s"] = float(md.group(1)), float(md.group(2))
         m1, m2, m3 = RE_POINTS.search(text), RE_TIMES.search(text), RE_RATE.search(text)
         if rc != 0 or not (m1 and m2 and m3):
             tail = [l for l in err.replace("\r", "\n").splitlines() if l.strip()][-3:]
             row["error"] = ("rc %d: " % rc) + " | ".join(tail)[:300]
-            sys.stderr.write("FAILED (%s)\n" % row["error"])
+            if not quiet:
+                sys.stderr.write("FAILED (%s)\n" % row["error"])
             return row
         row.update(points=int(m1.group(1)), bonds=int(m1.group(2)), bonds_per_point=float(m1.group(3)),
                    steps=int(m1.group(4)), ranks=int(m1.group(5)))
@@ -255,9 +276,6 @@ class Runner:
         row.update(rate_updates_per_s=float(m3.group(1)), rate_per_rank=float(m3.group(2)),
                    bytes_per_bond=float(m3.group(3)), rss_mb=float(m3.group(4)))
         row["time_per_step_s"] = row["stepping_s"] / row["steps"] if row["steps"] else ""
-        md = RE_DT.search(text)
-        if md:
-            row["dt_s"], row["stable_dt_s"] = float(md.group(1)), float(md.group(2))
         mr = RE_RECORDS.search(text)
         row["output_records"] = int(mr.group(1)) if mr else 0
         mw, ms = RE_GNU_WALL.search(err), RE_GNU_RSS.search(err)
@@ -271,9 +289,10 @@ class Runner:
             # For mpirun this is the largest single process (GNU time cannot sum ranks).
             row["gnu_time_maxrss_mb"] = round(int(ms.group(1)) / 1024.0, 1)
         row["ok"] = 1
-        sys.stderr.write("%.2e updates/s, force %.3f s, search %.3f s, RSS %.1f MB, wall %.1f s, others %s CPUs\n" % (
-            row["rate_updates_per_s"], row["force_s"], row["neighbor_s"], row["rss_mb"], wall,
-            row["others_cpus_during"]))
+        if not quiet:
+            sys.stderr.write("%.2e updates/s, force %.3f s, search %.3f s, RSS %.1f MB, wall %.1f s, others %s CPUs\n" % (
+                row["rate_updates_per_s"], row["force_s"], row["neighbor_s"], row["rss_mb"], wall,
+                row["others_cpus_during"]))
         return row
 
 
@@ -442,7 +461,7 @@ def machine_info():
     return info, mem
 
 
-def summary(cfg, results, started, finished, tmp):
+def summary(cfg, results, started, finished, tmp, extra_sections=(), extra_files=()):
     info, mem = machine_info()
     commit = sh(["git", "-C", REPO, "rev-parse", "--short", "HEAD"]) or "unknown"
     dirty = sh(["git", "-C", REPO, "status", "--porcelain", "--untracked-files=no"])
@@ -477,7 +496,7 @@ def summary(cfg, results, started, finished, tmp):
              "/proc/stat minus the run's own CPU time); a run during which that exceeded 0.3 CPUs is rerun up to "
              "%d more time(s), all attempts staying in the CSVs." % (cfg.max_wait, cfg.retries))
     L.append("")
-    allrows = [r for rows in results.values() for r in rows if r["ok"] and r["others_cpus_during"] != ""]
+    allrows = [r for rows in results.values() for r in rows if r["ok"] and r.get("others_cpus_during", "") != ""]
     if allrows:
         worst = max(allrows, key=lambda r: r["others_cpus_during"])
         L.append("Other processes during the runs: mean %s CPUs, worst %s CPUs (%s %s, %d rank(s)); %d of %d runs "
@@ -664,10 +683,16 @@ def summary(cfg, results, started, finished, tmp):
                     r["ranks"], e(r["points"] / r["neighbor_s"]), e(r["bonds"] / r["neighbor_s"])))
         L.append("")
 
+    for lines in extra_sections:
+        L.extend(lines)
+        L.append("")
     L.append("## Files")
     L.append("")
     for b in sorted(results):
-        L.append("- `%s.csv`: one row per run (all parsed figures, load average before/after)" % NAMES[b])
+        if b in NAMES:
+            L.append("- `%s.csv`: one row per run (all parsed figures, load average before/after)" % NAMES[b])
+    for name, what in extra_files:
+        L.append("- `%s`: %s" % (name, what))
     L.append("")
     return "\n".join(L) + "\n"
 
@@ -676,70 +701,3 @@ NAMES = {"a": "a_anchor", "b": "b_points", "c": "c_horizon", "d": "d_neighbor_se
 BENCHES = {"a": bench_a, "b": bench_b, "c": bench_c, "d": bench_d}
 
 
-def main():
-    ap = argparse.ArgumentParser(description="Kerf benchmark suite")
-    ap.add_argument("--quick", action="store_true", help="smaller suite (a few minutes on 2 cores)")
-    ap.add_argument("--label", default=None, help="results folder name under bench/results (default: date)")
-    ap.add_argument("--only", default="abcd", help="benchmarks to run, e.g. 'a' or 'bd' (default abcd)")
-    ap.add_argument("--repeat", type=int, default=None, help="repeats of each anchor case (default 1 quick, 3 full)")
-    ap.add_argument("--np", type=int, default=2, help="ranks of the parallel runs (default 2)")
-    ap.add_argument("--keep", action="store_true", help="keep the temporary deck/output folder")
-    ap.add_argument("--timeout", type=int, default=1800, help="seconds per kerf run")
-    ap.add_argument("--retries", type=int, default=None,
-                    help="rerun a case up to this many more times when other processes kept more than "
-                         "0.3 CPUs busy during it (default 0 quick, 2 full)")
-    ap.add_argument("--max-wait", type=float, default=None,
-                    help="before each run, wait up to this many seconds for other processes to use < 0.3 CPUs "
-                         "(default 20 quick, 90 full; 0 disables)")
-    cfg = ap.parse_args()
-    cfg.kerf = os.path.abspath(os.environ.get("KERF", os.path.join(REPO, "build", "kerf")))
-    if not (os.path.isfile(cfg.kerf) and os.access(cfg.kerf, os.X_OK)):
-        sys.exit("bench: no kerf executable at %s (set KERF=/path/to/kerf)" % cfg.kerf)
-    cfg.mpirun = shutil.which("mpirun") or "mpirun"
-    cfg.gnu_time = "/usr/bin/time" if os.access("/usr/bin/time", os.X_OK) else None
-    cfg.repeat = cfg.repeat or (1 if cfg.quick else 3)
-    cfg.scaling_steps = 10
-    cfg.load_start = "%.2f %.2f %.2f" % os.getloadavg()
-    only = [c for c in cfg.only if c in BENCHES]
-    started = datetime.datetime.now()
-    label = cfg.label or started.strftime("%Y-%m-%d_%H%M%S") + ("_quick" if cfg.quick else "")
-    outdir = os.path.join(BENCH_DIR, "results", label)
-    os.makedirs(outdir, exist_ok=True)
-    tmp = tempfile.mkdtemp(prefix="kerf-bench-")
-    sys.stderr.write("bench: kerf %s, %s mode, results in %s, decks and outputs in %s\n" % (
-        cfg.kerf, "quick" if cfg.quick else "full", outdir, tmp))
-    if cfg.max_wait is None:
-        cfg.max_wait = 20.0 if cfg.quick else 90.0
-    if cfg.retries is None:
-        cfg.retries = 0 if cfg.quick else 2
-    try:
-        return run_all(cfg, only, started, outdir, tmp)
-    finally:
-        if cfg.keep:
-            sys.stderr.write("bench: kept %s (runs.log has every command and its stderr)\n" % tmp)
-        else:
-            shutil.rmtree(tmp, ignore_errors=True)
-
-
-def run_all(cfg, only, started, outdir, tmp):
-    runner = Runner(cfg.kerf, tmp, cfg.mpirun, cfg.gnu_time, cfg.timeout, cfg.max_wait, cfg.retries)
-    results = {}
-    for b in only:
-        sys.stderr.write("bench %s (%s)\n" % (b, NAMES[b]))
-        results[b] = BENCHES[b](runner, cfg)
-        write_csv(os.path.join(outdir, NAMES[b] + ".csv"), results[b])
-    finished = datetime.datetime.now()
-    text = summary(cfg, results, started, finished, tmp)
-    with open(os.path.join(outdir, "summary.md"), "w") as fh:
-        fh.write(text)
-    runner.log.close()
-    sys.stderr.write("bench: wrote %s (%.0f s)\n" % (os.path.join(outdir, "summary.md"),
-                                                   (finished - started).total_seconds()))
-    failed = sum(1 for rows in results.values() for r in rows if not r["ok"])
-    if failed:
-        sys.stderr.write("bench: %d run(s) failed; see the CSVs' error column\n" % failed)
-    return 1 if failed else 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())
