@@ -27,7 +27,7 @@ def main():
                          "0.3 CPUs busy during it (default 0 quick, 2 full)")
     ap.add_argument("--max-wait", type=float, default=None,
                     help="before each run, wait up to this many seconds for other processes to use < 0.3 CPUs "
-                         "(default 20 quick, 90 full; 0 disables)")
+                         "(default 10 quick, 90 full; 0 disables)")
     cfg = ap.parse_args()
     cfg.kerf = os.path.abspath(os.environ.get("KERF", os.path.join(core.REPO, "build", "kerf")))
     if not (os.path.isfile(cfg.kerf) and os.access(cfg.kerf, os.X_OK)):
@@ -44,7 +44,7 @@ def main():
     os.makedirs(outdir, exist_ok=True)
     tmp = tempfile.mkdtemp(prefix="kerf-bench-")
     if cfg.max_wait is None:
-        cfg.max_wait = 20.0 if cfg.quick else 90.0
+        cfg.max_wait = 10.0 if cfg.quick else 90.0
     if cfg.retries is None:
         cfg.retries = 0 if cfg.quick else 2
     sys.stderr.write("bench: kerf %s, %s mode, results in %s, decks and outputs in %s\n" % (

@@ -147,7 +147,8 @@ def run(runner, cfg):
     rows = []
 
     def one(problem, case, text, files, analyze, **fields):
-        r = runner.run("e", case, text, files=files, analyze=analyze, wait=True)
+        # the quick mode skips the load wait (its wall times are a smoke test, not figures)
+        r = runner.run("e", case, text, files=files, analyze=analyze, wait=not cfg.quick)
         a = r.get("analysis", {}) or {}
         row = dict(problem=problem, case=case, ok=r["ok"], wall_s=float(r["wall_s"]), points=r.get("points", ""),
                    bonds=r.get("bonds", ""), steps=r.get("steps", ""), dt_s=r.get("dt_s", ""),

@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
-"""Kerf benchmark suite (driver for bench/run.sh). Python 3 standard library only.
+"""Core of the Kerf benchmark suite (bench/run.sh -> python3 -m kerf_bench). Standard library only.
 
 Generates Peridigm-grammar YAML decks into a temporary folder, runs the kerf binary on them
 (serially and with mpirun), parses the timing summary kerf prints to stderr, and writes one CSV
-per benchmark plus summary.md under bench/results/<label>/.
+per benchmark; summary() writes the head of summary.md and the sections of a-d.
 
 Benchmarks (see bench/README.md):
   a  Peridigm anchor box: 46^3 points, delta = 3.015 dx, LPS + Critical Stretch, 40 Verlet steps;
@@ -199,7 +199,7 @@ class Runner:
         return rows
 
     def run(self, bench, case, deck_text, ranks=1, repeat=1, extra=None, files=None, analyze=None, wait=True,
-            quiet=False):
+            quiet=False, expect_rc=0):
         """One kerf run of deck_text (plus `files`: name -> text, written beside the deck). `analyze`,
         when given, is called as analyze(work_dir, rc, stderr_text) before the Exodus outputs are
         deleted; its dict goes into row["analysis"]. wait=False skips the load wait (for runs whose
@@ -264,10 +264,13 @@ class Runner:
             row["dt_s"], row["stable_dt_s"] = float(md.group(1)), float(md.group(2))
         m1, m2, m3 = RE_POINTS.search(text), RE_TIMES.search(text), RE_RATE.search(text)
         if rc != 0 or not (m1 and m2 and m3):
-            tail = [l for l in err.replace("\r", "\n").splitlines() if l.strip()][-3:]
+            # the last lines of kerf's own stderr (GNU time's report is tab-indented)
+            tail = [l for l in err.replace("\r", "\n").splitlines() if l.strip() and not l.startswith("\t")
+                    and "Command being timed" not in l and "Command exited" not in l][-3:]
             row["error"] = ("rc %d: " % rc) + " | ".join(tail)[:300]
             if not quiet:
-                sys.stderr.write("FAILED (%s)\n" % row["error"])
+                sys.stderr.write(("exit %d as expected (%s)\n" % (rc, row["error"])) if rc == expect_rc
+                                 else "FAILED (%s)\n" % row["error"])
             return row
         row.update(points=int(m1.group(1)), bonds=int(m1.group(2)), bonds_per_point=float(m1.group(3)),
                    steps=int(m1.group(4)), ranks=int(m1.group(5)))

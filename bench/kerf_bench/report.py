@@ -313,18 +313,18 @@ def section_h(res, outdir, cfg, files):
                      limit=cr["sa"], wall_s="", rc="%s/%s" % (c9["rc"], c11["rc"])))
     L.append("- (iii) impact at increasing speeds until contact fails: **not yet** (needs contact, issue 5).")
     L.append("- (iv) large deformation with no inverted points: **not yet** (needs correspondence, issue 6).")
-    for (label, safety), nz in sorted(res["noise"].items()):
+    for (label, safety), nz in sorted(res["noise"].items(), key=lambda kv: (kv[0][0], -kv[0][1])):
         r = nz["row"]
         okn = r["rc"] == 0 and core_finite(nz.get("max_dev_from_e0"))
         p = okn and nz["max_dev_from_e0"] < stability.NOISE_LIMIT
         L.append("- (v) random perturbation growth, %s, free 10³ block, displacement noise ±1e-6 m per component "
-                 "(a hash-like sin expression of x, y, z), %d steps at %s × kerf's estimate: %s — max |E − E(0)| / "
+                 "(a hash-like sin expression of x, y, z), %d steps at %g × kerf's estimate: %s — max |E − E(0)| / "
                  "E(0) = **%s** (limit %g), max E / E(0) = %s, drift %s, wall %s s%s." % (
-                     label, nz["steps"], f(safety, 1), pass_fail(p), e(nz.get("max_dev_from_e0", float("nan"))),
+                     label, nz["steps"], safety, pass_fail(p), e(nz.get("max_dev_from_e0", float("nan"))),
                      stability.NOISE_LIMIT, f(nz.get("e_max_over_e0", float("nan")), 4),
                      e(nz.get("drift", float("nan"))), f(float(r["wall_s"]), 1),
                      "" if okn else " (run failed: %s)" % r.get("error", "")))
-        rows.append(dict(test="noise_%s_sf%.1f" % (label, safety), result="PASS" if p else "FAIL",
+        rows.append(dict(test="noise_%s_sf%g" % (label, safety), result="PASS" if p else "FAIL",
                          value=nz.get("max_dev_from_e0", ""), limit=stability.NOISE_LIMIT, wall_s=r["wall_s"],
                          rc=r["rc"]))
     L.append("")

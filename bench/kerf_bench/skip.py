@@ -58,5 +58,5 @@ def run(runner, cfg):
     for rep in range(1, cfg.repeat + 1):
         for case, _, make in CASES:
             rows.extend(runner.runs("i", case, make(), ranks=1, repeat=rep, extra={"horizon_over_dx": 3.015}))
-    contact = runner.run("i", "contact_never_touching", with_contact(), wait=False)
+    contact = runner.run("i", "contact_never_touching", with_contact(), wait=False, expect_rc=2)
     return {"rows": rows, "contact": contact}

@@ -100,7 +100,7 @@ def run(runner, cfg):
         rr = runner.run("h", "dt_%.1fx_critical" % factor,
                         block_deck(8, "Elastic", steps=nsteps, dt=dt, disp=noise, freq=max(1, nsteps // 20),
                                    variables=["Displacement", "Global_Kinetic_Energy", "Global_Strain_Energy"]),
-                        wait=False, analyze=nan_check)
+                        wait=False, analyze=nan_check, expect_rc=3 if factor > 1 else 0)
         checks[factor] = rr
     res["critical"] = dict(sa=sa, lo=lo, hi=hi, crit=crit, trials=trials, bracket_ok=bracket_ok, nsteps=nsteps,
                            checks=checks)
@@ -114,7 +114,7 @@ def run(runner, cfg):
                            wait=False, quiet=True)
         st = probe.get("stable_dt_s") or 1.0e-7
         for safety in (1.0, 0.5, 0.25):
-            rr = runner.run("h", "noise_%s_sf%.1f" % (label, safety),
+            rr = runner.run("h", "noise_%s_sf%g" % (label, safety),
                             block_deck(10, model, t_end=(nsteps + 0.5) * st * safety, disp=noise6, freq=10,
                                        safety=safety if safety != 1.0 else None),
                             wait=False, analyze=energy_figures)
