@@ -147,8 +147,8 @@ def run(runner, cfg):
     rows = []
 
     def one(problem, case, text, files, analyze, **fields):
-        # the quick mode skips the load wait (its wall times are a smoke test, not figures)
-        r = runner.run("e", case, text, files=files, analyze=analyze, wait=not cfg.quick)
+        # no load wait: these runs are short and many; each row still records the load during it
+        r = runner.run("e", case, text, files=files, analyze=analyze, wait=False)
         a = r.get("analysis", {}) or {}
         row = dict(problem=problem, case=case, ok=r["ok"], wall_s=float(r["wall_s"]), points=r.get("points", ""),
                    bonds=r.get("bonds", ""), steps=r.get("steps", ""), dt_s=r.get("dt_s", ""),

@@ -75,7 +75,7 @@ def section_e(rows, outdir, cfg, files):
                                         e(min(pts)[1]) if pts else "n/a"))
                     series.append(("%s δ/Δx=%.0f %s" % (mat, ratio, what), [(r["wall_s"], r.get(key)) for r in g
                                                                             if core_finite(r.get(key))]))
-        name = plots.pareto(outdir, png, "%s: |error| against run time (each point one Δx)" % title, series)
+        name = plots.pareto(outdir, png, "%s\n|error| against run time, one point per Δx" % title, series)
         if name:
             files.append((name, "Pareto plot of %s" % title))
             L.append("")
@@ -107,7 +107,7 @@ def section_e(rows, outdir, cfg, files):
              "(the break is seen at the end of the step in which it happens); the last column says how many steps "
              "later than that record the break was seen (0: the integrator's error is below one step)." % (
                  f(s, 2), f(r2, 3)))
-    name = plots.pareto(outdir, "e_break_pareto.png", "two-point bond break: |error of break time| against run time",
+    name = plots.pareto(outdir, "e_break_pareto.png", "two-point bond break\n|error of the break time| against run time, one point per dt",
                         [("LPS, dt sweep", [(r["wall_s"], r.get("rel_error")) for r in sel
                                             if core_finite(r.get("rel_error"))])])
     if name:
