@@ -11,7 +11,7 @@ from .decks import DENSITY, BULK, SHEAR
 from .exodus import Exodus
 
 RATIOS = (2.015, 3.015, 4.015)
-MATERIALS = (("LPS", "Elastic"), ("PMB", "Elastic Bond Based"))
+MATERIALS = (("LPS", "Elastic"), ("PMB", "Elastic Bond Based"), ("PALS", "Pals"))
 C_P = math.sqrt((BULK + 4.0 * SHEAR / 3.0) / DENSITY)        # 5477 m/s
 W_UNIAXIAL = BULK / 2.0 + 2.0 * SHEAR / 3.0                  # energy density / eps^2 (Pa)
 

@@ -117,9 +117,10 @@ def section_e(rows, outdir, cfg, files):
     L.append("")
     L.append("### not yet")
     L.append("")
-    L.append("- surface error of a PALS model: not yet (needs PALS/correspondence).")
+    L.append("- surface error of PALS against LPS: the elastic-energy problem above includes `Pals` (its whole-body "
+             "error is the surface effect; regression/README.md has the per-face/edge/corner table).")
     L.append("- Taylor bar (final length and face diameter against the FEM reference): not yet (needs "
-             "PALS/correspondence and plasticity).")
+             "correspondence and plasticity, issue 6).")
     return L
 
 
@@ -311,7 +312,21 @@ def section_h(res, outdir, cfg, files):
                  a11.get("records", "?"), "yes" if a11.get("nan_in_file") else "no", pass_fail(ok9 and ok11)))
     rows.append(dict(test="critical_dt", result="PASS" if ok9 and ok11 else "FAIL", value=cr["crit"],
                      limit=cr["sa"], wall_s="", rc="%s/%s" % (c9["rc"], c11["rc"])))
-    L.append("- (iii) impact at increasing speeds until contact fails: **not yet** (needs contact, issue 5).")
+    imp = res.get("impact") or []
+    held = [x["closing"] for x in imp if x["held"]]
+    failed = [x["closing"] for x in imp if not x["held"]]
+    first_fail = min(failed) if failed else None
+    ok = bool(held) and (first_fail is None or first_fail > 250)
+    L.append("- (iii) impact: two steel cubes (regression/contact/impact.yaml, contact radius 0.9 mm) closing at %s m/s; "
+             "contact holds while no two points of different cubes come within %g mm and the centroids keep their order. "
+             "Closest approach per speed: %s. Holds up to **%s m/s**%s; %s (PASS needs at least 250 m/s, five times the "
+             "fastest shared example)." % (
+                 ", ".join(str(x["closing"]) for x in imp), stability.IMPACT_GAP * 1e3,
+                 ", ".join("%d m/s: %s mm%s" % (x["closing"], f(x.get("closest_m", float("nan")) * 1e3, 3),
+                                                 "" if x["held"] else " (failed)") for x in imp),
+                 max(held) if held else "none", ", fails at %d m/s" % first_fail if first_fail else "", pass_fail(ok)))
+    rows.append(dict(test="impact", result="PASS" if ok else "FAIL", value=max(held) if held else "",
+                     limit=250, wall_s="", rc=""))
     L.append("- (iv) large deformation with no inverted points: **not yet** (needs correspondence, issue 6).")
     for (label, safety), nz in sorted(res["noise"].items(), key=lambda kv: (kv[0][0], -kv[0][1])):
         r = nz["row"]
@@ -363,10 +378,6 @@ def section_i(res, outdir, cfg, files):
             label, f(m["stepping_s"], 3), f(m["stepping_s"] / plain["stepping_s"], 3), f(m["force_s"], 3),
             f(m["force_s"] / plain["force_s"], 3), f(float(m["wall_s"]), 2), f(float(m["wall_s"]) / float(plain["wall_s"]), 3),
             f(m["rss_mb"], 1), f(m["rss_mb"] / plain["rss_mb"], 3), f(m["bytes_per_bond"], 1), mark(m)))
-    c = res["contact"]
-    msg = [l for l in c["stderr"].splitlines() if "not supported" in l]
-    L.append("| contact between blocks that never touch | not yet (contact not supported; kerf refuses the deck: "
-             "exit %s, \"%s\") | | | | | | | | | |" % (c["rc"], (msg[0].strip() if msg else c["stderr"].strip()[-150:])))
     L.append("")
     L.append("Timings on this shared 2-core VM vary by up to 1.5x between identical runs; differences of a few "
              "per cent here are within that noise.")

@@ -1,6 +1,7 @@
 """i. Skip what a scene does not need: the same elastic scene (46^3 box, LPS, 20 Verlet steps)
 run plain and with one addition at a time; the summary gives each one's cost in time and
-memory relative to plain. A deck with contact is refused by kerf (exit 2), which is checked."""
+memory relative to plain (contact included: self contact on a body whose close pairs are all
+bonded, so nothing touches)."""
 from . import core
 
 N, STEPS, DT = 46, 20, 5.0e-8
@@ -32,9 +33,12 @@ def with_output(variables, frequency):
 
 
 def with_contact():
+    """Self contact on the box: every pair within the search radius is bonded, so nothing touches;
+    the cost is the pair search and the per-step check of how far points moved."""
     return base(False).replace("  Solver:\n", "  Contact:\n    Search Radius: 0.001\n    Search Frequency: 100\n"
                                               "    Models:\n      Contact Model:\n        Contact Model: \"Short Range Force\"\n"
                                               "        Contact Radius: 0.0005\n        Spring Constant: 1.0e12\n"
+                                              "    Interactions:\n      Self Contact:\n        Contact Model: \"Contact Model\"\n"
                                               "  Solver:\n", 1)
 
 
@@ -50,6 +54,8 @@ CASES = [
      lambda: with_output(ALL_VARIABLES, STEPS)),
     ("output_all_every5", "output: all %d variables every 5 steps (5 records)" % len(ALL_VARIABLES),
      lambda: with_output(ALL_VARIABLES, 5)),
+    ("contact_never_touching", "contact (self contact) on a body whose pairs are all bonded: nothing ever touches",
+     with_contact),
 ]
 
 
@@ -58,5 +64,4 @@ def run(runner, cfg):
     for rep in range(1, cfg.repeat + 1):
         for case, _, make in CASES:
             rows.extend(runner.runs("i", case, make(), ranks=1, repeat=rep, extra={"horizon_over_dx": 3.015}))
-    contact = runner.run("i", "contact_never_touching", with_contact(), wait=False, expect_rc=2)
-    return {"rows": rows, "contact": contact}
+    return {"rows": rows}

@@ -52,8 +52,50 @@ def energy_figures(work, rc, err):
             "e_max_over_e0": max(e) / e[0], "series": (t, e, ke, se)}
 
 
+REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+IMPACT_GAP = 3.0e-4   # m: points of different cubes closer than this mean contact failed
+IMPACT_SPEEDS = (50, 250, 1000, 2000, 4000)  # closing speeds, m/s
+
+
+def closest_approach(work, rc, err):
+    """Closest distance between points of block 1 and block 2 over all records (current positions),
+    and whether the cubes' centroids kept their order along x."""
+    ex = Exodus(os.path.join(work, "impact.e"))
+    n1 = ex.nc.dim("num_el_in_blk1")
+    ux, uy, uz = ex.nodal("DisplacementX"), ex.nodal("DisplacementY"), ex.nodal("DisplacementZ")
+    closest, order = float("inf"), True
+    n = len(ex.x)
+    for r in range(len(ex.times)):
+        pos = [(ex.x[k] + ux[r][k], ex.y[k] + uy[r][k], ex.z[k] + uz[r][k]) for k in range(n)]
+        a, b = pos[:n1], pos[n1:]
+        order = order and sum(p[0] for p in a) / len(a) < sum(p[0] for p in b) / len(b)
+        for p in a:
+            for q in b:
+                d = math.sqrt((p[0] - q[0]) ** 2 + (p[1] - q[1]) ** 2 + (p[2] - q[2]) ** 2)
+                closest = min(closest, d)
+    return {"closest_m": closest, "order_kept": order, "records": len(ex.times)}
+
+
+def impact(runner, cfg):
+    """(iii) two steel cubes closing at increasing speeds (regression/contact/impact.yaml): the
+    speed up to which contact keeps them apart."""
+    deck = open(os.path.join(REPO, "regression", "contact", "impact.yaml")).read()
+    cubes = open(os.path.join(REPO, "regression", "contact", "two_cubes.txt")).read()
+    out = []
+    for closing in (IMPACT_SPEEDS[:3] if cfg.quick else IMPACT_SPEEDS):
+        half, final = closing / 2.0, 8.0e-3 / closing
+        text = deck.replace("-SPEED", "-%r" % half).replace('"SPEED"', '"%r"' % half).replace("FINAL", repr(final))
+        rr = runner.run("h", "impact_%dmps" % closing, text, files={"two_cubes.txt": cubes}, analyze=closest_approach,
+                        wait=False)
+        a = rr.get("analysis") or {}
+        held = rr["rc"] == 0 and a.get("order_kept") and a.get("closest_m", 0) >= IMPACT_GAP
+        out.append(dict(closing=closing, row=rr, held=bool(held), **a))
+    return out
+
+
 def run(runner, cfg):
     res = {}
+    res["impact"] = impact(runner, cfg)
     noise = {"x": decks.noise(1.0e-7, 0.0), "y": decks.noise(1.0e-7, 1.7), "z": decks.noise(1.0e-7, 3.1)}
 
     # (i) energy balance: 8^3 block, a breathing initial displacement, Kerf's stable time step
