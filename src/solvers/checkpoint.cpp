@@ -303,7 +303,6 @@ void write_checkpoint(const std::string& file, const Scene& s, const RunPosition
         put(bond_vars[b], values.data(), values.size() * sizeof(float), nc_put_var_float(nc.id, bond_vars[b], values.data()));
     }
   }
-  int ok = 1;
   if (s.rank == 0) {
     const int status = nc_close(nc.id);
     nc.id = -1;
@@ -315,7 +314,7 @@ void write_checkpoint(const std::string& file, const Scene& s, const RunPosition
     if (ec) throw RunError("cannot rename checkpoint '" + tmp + "' to '" + file + "': " + ec.message());
     fsync_path(std::filesystem::path(file).parent_path().empty() ? "." : std::filesystem::path(file).parent_path().string());
   }
-  MPI_Bcast(&ok, 1, MPI_INT, 0, s.comm);
+  MPI_Barrier(s.comm);  // the file is in place before any rank goes on (and may prune or read it)
 }
 
 CheckpointHeader read_checkpoint_header(const std::string& file) {
