@@ -1,46 +1,31 @@
 #pragma once
 // Correspondence (non-ordinary state-based) kinematics and force state on raw arrays (Silling et
-// al. 2007, J. Elasticity 88:151, section 18): the groundwork of issue 6's materials. No material
-// is registered on these yet; tests/correspondence_test.cpp checks them on patch tests.
+// al. 2007, J. Elasticity 88:151, section 18), with Peridigm's finite-deformation kinematics
+// (Flanagan & Taylor 1987) and three ways to resist the formulation's zero-energy modes.
 //
 //   shape tensor        K_i = sum_j omega (1 - d) xi (x) xi V_j
 //   deformation grad.   F_i = (sum_j omega (1 - d) Y (x) xi V_j) K_i^-1,   Y = y_j - y_i
+//   its rate            Fdot_i = (sum_j omega (1 - d) (v_j - v_i) (x) xi V_j) K_i^-1
 //   force state         T_ij = omega (1 - d) P_i K_i^-1 xi   (P the first Piola-Kirchhoff stress);
 //                       the pair force density on i is (T_ij - T_ji) V_j.
-//   hourglass force     (Littlewood's, Peridigm's `Hourglass Coefficient` C): see
-//                       add_hourglass_force.
 // Matrices are 3x3 row-major (9 doubles per point). `bond_damage` may be null.
+#include "core/mat3.hpp"
+
 #include <cmath>
 
 namespace kerf::correspondence {
 
-// Inverse of a 3x3 matrix; returns the determinant (0 leaves `inv` unset: singular).
-inline double invert3(const double* a, double* inv) {
-  const double c00 = a[4] * a[8] - a[5] * a[7], c01 = a[5] * a[6] - a[3] * a[8], c02 = a[3] * a[7] - a[4] * a[6];
-  const double det = a[0] * c00 + a[1] * c01 + a[2] * c02;
-  if (det == 0.0 || !std::isfinite(det)) return 0.0;
-  const double s = 1.0 / det;
-  inv[0] = c00 * s, inv[1] = (a[2] * a[7] - a[1] * a[8]) * s, inv[2] = (a[1] * a[5] - a[2] * a[4]) * s;
-  inv[3] = c01 * s, inv[4] = (a[0] * a[8] - a[2] * a[6]) * s, inv[5] = (a[2] * a[3] - a[0] * a[5]) * s;
-  inv[6] = c02 * s, inv[7] = (a[1] * a[6] - a[0] * a[7]) * s, inv[8] = (a[0] * a[4] - a[1] * a[3]) * s;
-  return det;
-}
-
-inline void mul3(const double* a, const double* b, double* c) {
-  for (int r = 0; r < 3; ++r)
-    for (int k = 0; k < 3; ++k) c[3 * r + k] = a[3 * r] * b[k] + a[3 * r + 1] * b[3 + k] + a[3 * r + 2] * b[6 + k];
-}
-
-// K_i^-1 and F_i for owned points [begin, end). Returns the number of points whose shape tensor
-// is singular (too few surviving bonds): their K^-1 and F are set to zero (such a point carries no
-// correspondence force; the caller decides how to release it).
+// K^-1, F and (when `v` is given) Fdot for owned points [begin, end), in one pass over the bonds.
+// Returns the number of points whose shape tensor is singular (fewer than three independent
+// surviving bonds): their K^-1 is set to zero, which marks them released (see is_released), and
+// their F and Fdot to the identity and zero.
 template <class Omega>
 int kinematics(int begin, int end, const int* offsets, const int* neighbors, const double* x, const double* y,
-               const double* volume, const double* horizon, const float* bond_damage, const Omega& omega,
-               double* k_inverse, double* deformation_gradient) {
+               const double* v, const double* volume, const double* horizon, const float* bond_damage,
+               const Omega& omega, double* k_inverse, double* deformation_gradient, double* deformation_gradient_rate) {
   int singular = 0;
   for (int i = begin; i < end; ++i) {
-    double K[9] = {0}, N[9] = {0};
+    double K[9] = {0}, N[9] = {0}, Ndot[9] = {0};
     for (int b = offsets[i]; b < offsets[i + 1]; ++b) {
       const int j = neighbors[b];
       const double xi[3] = {x[3 * j] - x[3 * i], x[3 * j + 1] - x[3 * i + 1], x[3 * j + 2] - x[3 * i + 2]};
@@ -49,71 +34,159 @@ int kinematics(int begin, int end, const int* offsets, const int* neighbors, con
                        (bond_damage ? 1.0 - bond_damage[b] : 1.0) * volume[j];
       for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) K[3 * r + c] += w * xi[r] * xi[c], N[3 * r + c] += w * Y[r] * xi[c];
+      if (v) {
+        const double dv[3] = {v[3 * j] - v[3 * i], v[3 * j + 1] - v[3 * i + 1], v[3 * j + 2] - v[3 * i + 2]};
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 3; ++c) Ndot[3 * r + c] += w * dv[r] * xi[c];
+      }
     }
     double* Ki = k_inverse + 9 * i;
     double* Fi = deformation_gradient + 9 * i;
     // A shape tensor this ill-conditioned (relative to its size) cannot be inverted meaningfully.
-    double trace = K[0] + K[4] + K[8];
-    if (!(trace > 0) || invert3(K, Ki) <= 1e-12 * trace * trace * trace) {
-      for (int k = 0; k < 9; ++k) Ki[k] = Fi[k] = 0.0;
+    const double trace = mat3::trace(K);
+    if (!(trace > 0) || !(mat3::invert(K, Ki) > 1e-12 * trace * trace * trace)) {
+      for (int k = 0; k < 9; ++k) Ki[k] = 0.0;
+      mat3::identity(Fi);
+      if (v)
+        for (int k = 0; k < 9; ++k) deformation_gradient_rate[9 * i + k] = 0.0;
       ++singular;
       continue;
     }
-    mul3(N, Ki, Fi);
+    mat3::mul(N, Ki, Fi);
+    if (v) mat3::mul(Ndot, Ki, deformation_gradient_rate + 9 * i);
   }
   return singular;
 }
 
-// Adds the force densities of the force state T_ij = omega (1-d) P_i K_i^-1 xi: +T V_j on i and
-// -T V_i on j (owned and ghost j: the caller sums ghosts into their owners). `pk1` is P per point.
-template <class Omega>
-void add_force(int begin, int end, const int* offsets, const int* neighbors, const double* x, const double* volume,
-               const double* horizon, const float* bond_damage, const Omega& omega, const double* pk1,
-               const double* k_inverse, double* force) {
-  for (int i = begin; i < end; ++i) {
-    double A[9];  // P_i K_i^-1
-    mul3(pk1 + 9 * i, k_inverse + 9 * i, A);
-    for (int b = offsets[i]; b < offsets[i + 1]; ++b) {
-      const int j = neighbors[b];
-      const double xi[3] = {x[3 * j] - x[3 * i], x[3 * j + 1] - x[3 * i + 1], x[3 * j + 2] - x[3 * i + 2]};
-      const double w = omega(std::sqrt(xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2]), horizon[i]) *
-                       (bond_damage ? 1.0 - bond_damage[b] : 1.0);
-      for (int r = 0; r < 3; ++r) {
-        const double t = w * (A[3 * r] * xi[0] + A[3 * r + 1] * xi[1] + A[3 * r + 2] * xi[2]);
-        force[3 * i + r] += t * volume[j];
-        force[3 * j + r] -= t * volume[i];
-      }
+// A point whose shape tensor could not be inverted (or whose F is inverted) carries no
+// correspondence force: its K^-1 is zero (a positive definite K^-1 has a positive diagonal).
+inline bool is_released(const double* k_inverse) { return !(k_inverse[0] > 0.0) && !(k_inverse[4] > 0.0) && !(k_inverse[8] > 0.0); }
+
+// One point's incremental polar decomposition F = V R and unrotated rate of deformation
+// d = R^T D R over a step dt (Flanagan & Taylor 1987, eqs. 10-13, 36, 44; Peridigm's algorithm):
+//   L = Fdot F^-1, D = sym L, W = skew L
+//   z_i = e_ikj (D V)_jk, w_i = -1/2 e_ijk W_jk, omega = w + (tr(V) I - V)^-1 z
+//   R_n+1 = Q R_n with Q = exp(dt Omega) = I + sin(dt |omega|)/|omega| Omega + (1 - cos(dt |omega|))/|omega|^2 Omega^2
+//   V_n+1 = V_n + dt (L V_n - V_n Omega)
+// Returns false when F is singular (nothing is written then).
+inline bool rotation_update(const double* F, const double* F_dot, const double* V_n, const double* R_n, double dt,
+                            double* V_np1, double* R_np1, double* d) {
+  double F_inv[9], L[9];
+  const double J = mat3::invert(F, F_inv);
+  if (J == 0.0 || !std::isfinite(J)) return false;
+  mat3::mul(F_dot, F_inv, L);
+  double D[9], W[9];
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      D[3 * r + c] = 0.5 * (L[3 * r + c] + L[3 * c + r]);
+      W[3 * r + c] = 0.5 * (L[3 * r + c] - L[3 * c + r]);
     }
+  double A[9];
+  mat3::mul(D, V_n, A);
+  const double z[3] = {A[7] - A[5], A[2] - A[6], A[3] - A[1]};
+  const double w[3] = {0.5 * (W[7] - W[5]), 0.5 * (W[2] - W[6]), 0.5 * (W[3] - W[1])};
+  const double trV = mat3::trace(V_n);
+  double M[9], M_inv[9] = {0};
+  for (int k = 0; k < 9; ++k) M[k] = (k % 4 == 0 ? trV : 0.0) - V_n[k];
+  mat3::invert(M, M_inv);
+  double Mz[3];
+  mat3::apply(M_inv, z, Mz);
+  const double om[3] = {w[0] + Mz[0], w[1] + Mz[1], w[2] + Mz[2]};
+  const double Omega[9] = {0.0, -om[2], om[1], om[2], 0.0, -om[0], -om[1], om[0], 0.0};
+  const double om2 = om[0] * om[0] + om[1] * om[1] + om[2] * om[2];
+  double Q[9];
+  mat3::identity(Q);
+  if (om2 > 1e-30) {
+    const double m = std::sqrt(om2);
+    // Rodrigues' formula, exp(dt Omega). Peridigm's code has the opposite sign on the second
+    // term, which makes Q (and R) drift from a rotation under spin; Kerf keeps R orthogonal.
+    const double s1 = std::sin(dt * m) / m, s2 = (1.0 - std::cos(dt * m)) / om2;
+    double Omega2[9];
+    mat3::mul(Omega, Omega, Omega2);
+    for (int k = 0; k < 9; ++k) Q[k] += s1 * Omega[k] + s2 * Omega2[k];
   }
+  mat3::mul(Q, R_n, R_np1);
+  double LV[9], VO[9];
+  mat3::mul(L, V_n, LV);
+  mat3::mul(V_n, Omega, VO);
+  for (int k = 0; k < 9; ++k) V_np1[k] = V_n[k] + dt * (LV[k] - VO[k]);
+  double DR[9];
+  mat3::mul(D, R_np1, DR);
+  mat3::mul_at(R_np1, DR, d);
+  return true;
 }
 
-// Littlewood's hourglass force (Peridigm's `Hourglass Coefficient` C): for each bond, the part of
-// the affine prediction F xi that the deformed bond Y falls short of, along Y, is pushed back with
-// a PMB-like stiffness c = 18 K / (pi delta^4):
-//   h = C c ((F xi - Y) . Y/|Y|) / |xi|,   f_i -= h (Y/|Y|) V_j,   f_j += h (Y/|Y|) V_i
-// (a bond shorter than F predicts pushes its points apart). Zero for every affine deformation
-// (F xi = Y for every bond): it only resists non-uniform (zero-energy) modes.
-inline void add_hourglass_force(int begin, int end, const int* offsets, const int* neighbors, const double* x,
-                                const double* y, const double* volume, const double* horizon, const float* bond_damage,
-                                const double* deformation_gradient, double bulk_modulus, double coefficient,
-                                double* force) {
+// How the zero-energy modes of the correspondence force state are resisted.
+struct Stabilization {
+  enum class Kind {
+    None,
+    // Littlewood's hourglass force (Peridigm's `Hourglass Coefficient` C): the part of the
+    // affine prediction F xi that the deformed bond Y falls short of, along Y, is pushed back
+    // with a PMB-like stiffness c = C 18 K / (pi delta^4):
+    //   h = c ((F xi - Y) . Y/|Y|) / |xi|,   f_i -= h (Y/|Y|) V_j,   f_j += h (Y/|Y|) V_i
+    Hourglass,
+    // A force state on the whole non-uniform part of the deformation, z = Y - F xi (Silling 2017,
+    // CMAME 322:42; Wu & Ren 2015 take its stiffness from the material):
+    //   T_s = omega (1 - d) G_i z,   G_i given per point (`stiffness`).
+    // Since sum_j omega z (x) xi V_j = 0 by the definition of F, T_s is exactly the derivative of
+    // the energy (G_i / 2) sum_j omega (1 - d) |z|^2 V_j: it conserves energy, vanishes for every
+    // affine deformation, and adds nothing to the stress a homogeneous test measures.
+    NonUniform
+  };
+  Kind kind = Kind::None;
+  double hourglass_constant = 0.0;  // Hourglass: C 18 K / pi (divided by delta^4 per point)
+  const double* stiffness = nullptr;  // NonUniform: G_i (Pa / m^5) per point
+};
+
+// Adds the force densities of T_ij = omega (1 - d) A_i xi (A_i = P_i K_i^-1, 9 per point) and of
+// the stabilization: +T V_j on i and -T V_i on j (owned and ghost j: the caller sums ghosts into
+// their owners). The stabilization's share is also added to `stabilization_force` (Peridigm's
+// Hourglass_Force_Density). Released points (K^-1 = 0) contribute nothing.
+template <class Omega>
+void add_force(int begin, int end, const int* offsets, const int* neighbors, const double* x, const double* y,
+               const double* volume, const double* horizon, const float* bond_damage, const Omega& omega,
+               const double* pk1_k_inverse, const double* k_inverse, const double* deformation_gradient,
+               const Stabilization& stab, double* force, double* stabilization_force) {
+  using Kind = Stabilization::Kind;
   for (int i = begin; i < end; ++i) {
+    if (is_released(k_inverse + 9 * i)) continue;
+    const double* A = pk1_k_inverse + 9 * i;
     const double* F = deformation_gradient + 9 * i;
     const double d2 = horizon[i] * horizon[i];
-    const double c = coefficient * 18.0 * bulk_modulus / (M_PI * d2 * d2);
+    const double hourglass = stab.kind == Kind::Hourglass ? stab.hourglass_constant / (d2 * d2) : 0.0;
+    const double G = stab.kind == Kind::NonUniform ? stab.stiffness[i] : 0.0;
     for (int b = offsets[i]; b < offsets[i + 1]; ++b) {
       const int j = neighbors[b];
       const double xi[3] = {x[3 * j] - x[3 * i], x[3 * j + 1] - x[3 * i + 1], x[3 * j + 2] - x[3 * i + 2]};
-      const double Y[3] = {y[3 * j] - y[3 * i], y[3 * j + 1] - y[3 * i + 1], y[3 * j + 2] - y[3 * i + 2]};
-      const double len = std::sqrt(Y[0] * Y[0] + Y[1] * Y[1] + Y[2] * Y[2]);
       const double zeta = std::sqrt(xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2]);
-      if (len == 0.0 || zeta == 0.0) continue;
-      double dot = 0;
-      for (int r = 0; r < 3; ++r) dot += ((F[3 * r] * xi[0] + F[3 * r + 1] * xi[1] + F[3 * r + 2] * xi[2]) - Y[r]) * Y[r];
-      const double h = c * (bond_damage ? 1.0 - bond_damage[b] : 1.0) * (dot / len) / zeta;
+      const double w = omega(zeta, horizon[i]) * (bond_damage ? 1.0 - bond_damage[b] : 1.0);
+      if (w == 0.0) continue;
+      double t[3];
+      mat3::apply(A, xi, t);
       for (int r = 0; r < 3; ++r) {
-        force[3 * i + r] -= h * Y[r] / len * volume[j];
-        force[3 * j + r] += h * Y[r] / len * volume[i];
+        force[3 * i + r] += w * t[r] * volume[j];
+        force[3 * j + r] -= w * t[r] * volume[i];
+      }
+      if (stab.kind == Kind::None) continue;
+      const double Y[3] = {y[3 * j] - y[3 * i], y[3 * j + 1] - y[3 * i + 1], y[3 * j + 2] - y[3 * i + 2]};
+      double Fxi[3];
+      mat3::apply(F, xi, Fxi);
+      double s[3];
+      if (stab.kind == Kind::Hourglass) {
+        // Peridigm applies the bond damage factor but not the influence function here.
+        const double len = std::sqrt(Y[0] * Y[0] + Y[1] * Y[1] + Y[2] * Y[2]);
+        if (len == 0.0 || zeta == 0.0) continue;
+        const double dot = (Fxi[0] - Y[0]) * Y[0] + (Fxi[1] - Y[1]) * Y[1] + (Fxi[2] - Y[2]) * Y[2];
+        const double h = -(bond_damage ? 1.0 - bond_damage[b] : 1.0) * hourglass * (dot / zeta) / len;
+        for (int r = 0; r < 3; ++r) s[r] = h * Y[r];
+      } else {
+        for (int r = 0; r < 3; ++r) s[r] = w * G * (Y[r] - Fxi[r]);
+      }
+      for (int r = 0; r < 3; ++r) {
+        force[3 * i + r] += s[r] * volume[j];
+        force[3 * j + r] -= s[r] * volume[i];
+        stabilization_force[3 * i + r] += s[r] * volume[j];
+        stabilization_force[3 * j + r] -= s[r] * volume[i];
       }
     }
   }

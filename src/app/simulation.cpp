@@ -737,7 +737,7 @@ std::string parameter_reference_markdown() {
   for (const auto& n : OutputCatalogue::instance().names()) {
     const OutputVariable* v = OutputCatalogue::instance().find(n);
     const char* kind = v->kind == OutputVariable::Kind::Nodal ? (v->components == 3 ? "nodal vector (X, Y, Z)" : "nodal")
-                       : v->kind == OutputVariable::Kind::Element ? "element"
+                       : v->kind == OutputVariable::Kind::Element ? (v->components == 9 ? "element tensor (XX ... ZZ)" : "element")
                                                                   : "global";
     os << "| `" << n << "` | " << kind << " | " << v->doc << " |\n";
   }

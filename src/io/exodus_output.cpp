@@ -70,6 +70,8 @@ std::vector<std::string> ExodusOutput::names_of(int kind) const {
     if (static_cast<int>(v->kind) != kind) continue;
     if (v->components == 3)
       for (const char* s : {"X", "Y", "Z"}) names.push_back(v->name + s);
+    else if (v->components == 9)  // a full tensor, row-major
+      for (const char* s : {"XX", "XY", "XZ", "YX", "YY", "YZ", "ZX", "ZY", "ZZ"}) names.push_back(v->name + s);
     else names.push_back(v->name);
   }
   return names;

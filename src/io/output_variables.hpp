@@ -28,7 +28,7 @@ struct OutputVariable {
   enum class Kind { Nodal, Element, Global };
   std::string name;
   Kind kind = Kind::Element;
-  int components = 1;                 // 3: written as NameX, NameY, NameZ
+  int components = 1;                 // 3: written NameX, NameY, NameZ; 9: NameXX ... NameZZ
   std::vector<FieldSpec> declares;    // fields to declare when requested (produced by a model)
   std::vector<std::string> requires_fields;  // fields that must exist (produced elsewhere)
   std::string doc;

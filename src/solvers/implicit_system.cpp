@@ -1,6 +1,7 @@
 #include "solvers/implicit_system.hpp"
 
 #include "core/errors.hpp"
+#include "core/mat3.hpp"
 
 #include <BelosLinearProblem.hpp>
 #include <BelosSolverFactory_Tpetra.hpp>
@@ -220,17 +221,6 @@ std::string gist(const std::string& text) {
   return last.substr(0, 200);
 }
 
-// Inverse of a 3 x 3 matrix (row-major) by cofactors; false when singular.
-bool invert3(const double* a, double* inv) {
-  const double c00 = a[4] * a[8] - a[5] * a[7], c01 = a[5] * a[6] - a[3] * a[8], c02 = a[3] * a[7] - a[4] * a[6];
-  const double det = a[0] * c00 + a[1] * c01 + a[2] * c02;
-  if (!(std::abs(det) > 0.0) || !std::isfinite(det)) return false;
-  const double d = 1.0 / det;
-  inv[0] = c00 * d, inv[1] = (a[2] * a[7] - a[1] * a[8]) * d, inv[2] = (a[1] * a[5] - a[2] * a[4]) * d;
-  inv[3] = c01 * d, inv[4] = (a[0] * a[8] - a[2] * a[6]) * d, inv[5] = (a[2] * a[3] - a[0] * a[5]) * d;
-  inv[6] = c02 * d, inv[7] = (a[1] * a[6] - a[0] * a[7]) * d, inv[8] = (a[0] * a[4] - a[1] * a[3]) * d;
-  return true;
-}
 
 }  // namespace
 
@@ -377,7 +367,8 @@ void ImplicitSystem::assemble(Scene& s, const char* prescribed, const double* di
           const bool fixed = prescribed[3 * i + r] || prescribed[3 * i + k];
           B[3 * r + k] = fixed ? (r == k ? 1.0 : 0.0) : -vol[i] * blocks[9 * i + 3 * r + k] + (r == k ? m.mass[3 * i + r] : 0.0);
         }
-      if (!invert3(B, m.block_inverse.data() + 9 * i)) {
+      const double det = mat3::invert(B, m.block_inverse.data() + 9 * i);
+      if (!(std::abs(det) > 0.0) || !std::isfinite(det)) {
         // A point without bonds: no stiffness to precondition with; leave it unscaled.
         std::fill(m.block_inverse.begin() + 9 * i, m.block_inverse.begin() + 9 * i + 9, 0.0);
         for (int r = 0; r < 3; ++r) m.block_inverse[9 * i + 4 * r] = 1.0;

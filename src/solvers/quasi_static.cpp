@@ -169,8 +169,13 @@ class QuasiStatic : public Solver {
     long long linear_total = 0;
     std::string history;  // residual histories of the attempts of the current load step
     double t_prev = times.front();
+    struct RateStepGuard {  // rate-form materials see each load step as a time step (Scene::rate_dt)
+      Scene& s;
+      ~RateStepGuard() { s.rate_dt = 0.0; }
+    } rate_guard{s};
     for (size_t k = 1; k < times.size(); ++k) {
       const double t = times[k], dt = t - t_prev;
+      s.rate_dt = dt;
       if (has_damage_field) {
         const float* d = s.fields.bond(field::bond_damage);
         saved_damage.assign(d, d + s.local_bonds());
@@ -228,6 +233,7 @@ class QuasiStatic : public Solver {
         ++cuts_this_step, ++cuts_total;
         if (cuts_this_step > max_cuts_per_step_ || cuts_total > max_cuts_total_) {
           s.set_current_position();
+          s.rate_dt = 0.0;
           if (switch_to_verlet_) {
             // Peridigm's switch: explicit dynamics from the last converged step to the final
             // time, starting from its state and its rate.

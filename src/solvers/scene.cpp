@@ -41,6 +41,14 @@ void Scene::set_current_position() {
 }
 
 void Scene::evaluate_internal_force(double dt, bool update_damage) {
+  if (rate_dt > 0) {
+    const double* x = fields.get(field::coordinates);
+    const double* u = fields.get(field::displacement);
+    const double* y = fields.get(field::current_position);
+    double* v = fields.get(field::velocity);
+    for (int k = 0; k < 3 * dec.num_owned; ++k) v[k] = (y[k] - x[k] - u[k]) / rate_dt;
+    dt = rate_dt;
+  }
   if (halo)
     for (const auto& name : halo_fields) halo->import(fields.get(name), fields.spec(name).components);
   long long broken = 0;

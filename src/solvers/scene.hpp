@@ -48,6 +48,10 @@ class Scene {
   std::unique_ptr<Contact> contact;  // null when the deck has no Contact list
   std::unique_ptr<RigidBodies> tools;  // null when the deck has no Rigid Bodies list
   double time = 0;  // time of the current positions (solvers set it before evaluating forces)
+  // Quasi-static load steps: when > 0, every force evaluation first sets the velocity to the
+  // displacement increment of the step over this duration, v = (y - x - u) / rate_dt, and passes it
+  // as the time step, so rate-form models (correspondence) see the load step as Peridigm's do.
+  double rate_dt = 0;
   std::vector<double> horizon_of_cloud;  // every cloud point's horizon (contact needs ghosts')
   bool has_damage = false;
   bool has_body_force = false;

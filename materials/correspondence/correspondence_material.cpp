@@ -1,0 +1,185 @@
+#include "materials/correspondence/correspondence_material.hpp"
+
+#include "core/errors.hpp"
+#include "core/mat3.hpp"
+#include "materials/correspondence/correspondence_kernels.hpp"
+#include "materials/material_common.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace kerf {
+
+namespace cf = correspondence_field;
+
+namespace {
+const char* kAutomatic = "Automatic";
+const char* kNone = "None";
+const char* kHourglass = "Littlewood Hourglass";
+const char* kWuRen = "Wu Ren";
+const char* kNonuniformElastic = "Nonuniform Elastic";
+}  // namespace
+
+ComponentSpec& add_correspondence_params(ComponentSpec& s) {
+  add_common_material_params(s);
+  add_elastic_constant_params(s);
+  ParamSpec hg{"Hourglass Coefficient", ParamType::Double, false, "", "",
+               "Littlewood's hourglass stiffness as a fraction of the PMB micromodulus 18K/(pi delta^4) (Peridigm's "
+               "parameter; typical 0.02). Giving it selects 'Littlewood Hourglass' unless 'Stabilization Type' says "
+               "otherwise",
+               0.0};
+  s.add(hg);
+  s.optional_string("Stabilization Type", kAutomatic,
+                    "how zero-energy modes are resisted: 'Wu Ren' (a force state on the non-uniform deformation z = Y - "
+                    "F xi whose stiffness follows the material's current tangent), 'Nonuniform Elastic' (the same with "
+                    "the elastic stiffness), 'Littlewood Hourglass' (Peridigm's), 'None'. 'Automatic': Littlewood "
+                    "Hourglass when the deck gives 'Hourglass Coefficient' (as Peridigm), else Wu Ren",
+                    {kAutomatic, kWuRen, kNonuniformElastic, kHourglass, kNone});
+  s.optional_double("Stabilization Coefficient", 1.0, "",
+                    "scale of the 'Wu Ren' and 'Nonuniform Elastic' stiffness G = c (K + 4/3 mu_t) tr(K^-1)/3; "
+                    "1 makes a non-uniform mode as stiff as a uniform strain of the same size",
+                    0.0);
+  return s;
+}
+
+CorrespondenceMaterial::CorrespondenceMaterial(const Teuchos::ParameterList& p, const std::string& path)
+    : density_(get_double(p, "Density", path)), elastic_(read_elastic_constants(p, path)), path_(path) {
+  const bool has_coefficient = p.isParameter("Hourglass Coefficient");
+  if (has_coefficient) hourglass_coefficient_ = get_double(p, "Hourglass Coefficient", path);
+  stabilization_coefficient_ = get_double(p, "Stabilization Coefficient", path);
+  const std::string type = get_string(p, "Stabilization Type", path);
+  if (type == kAutomatic) stabilization_ = has_coefficient ? Stab::Hourglass : Stab::WuRen;
+  else if (type == kHourglass) stabilization_ = Stab::Hourglass;
+  else if (type == kWuRen) stabilization_ = Stab::WuRen;
+  else if (type == kNonuniformElastic) stabilization_ = Stab::NonuniformElastic;
+  else stabilization_ = Stab::None;
+  if (stabilization_ == Stab::Hourglass && !has_coefficient)
+    throw DeckError(join_path(path, "Hourglass Coefficient"),
+                    "missing: 'Stabilization Type' is 'Littlewood Hourglass', which needs its coefficient (typical 0.02)");
+  if (stabilization_ == Stab::Hourglass && hourglass_coefficient_ == 0.0) stabilization_ = Stab::None;
+}
+
+void CorrespondenceMaterial::declare_fields(FieldStore& f) const {
+  f.declare({field::velocity, 3, /*halo=*/true});
+  f.declare({cf::deformation_gradient, 9});
+  f.declare({cf::shape_tensor_inverse, 9});
+  f.declare({cf::left_stretch, 9, false, false, /*two_state=*/true});
+  f.declare({cf::rotation, 9, false, false, true});
+  f.declare({cf::rate_of_deformation, 9});
+  f.declare({cf::unrotated_stress, 9, false, false, true});
+  f.declare({cf::cauchy_stress, 9});
+  f.declare({cf::hourglass_force, 3, false, /*sum_ghosts=*/true});
+  declare_model_fields(f);
+}
+
+void CorrespondenceMaterial::initialize(const BlockContext& b) {
+  FieldStore& f = *b.fields;
+  // V = R = I at both states (Peridigm's initialization); the stress starts at zero.
+  for (const std::string* name : {&cf::left_stretch, &cf::rotation})
+    for (double* t : {f.get(*name), f.get_old(*name)})
+      for (int i = b.begin; i < b.end; ++i) mat3::identity(t + 9 * i);
+  const size_t n = static_cast<size_t>(b.num_local);
+  pk1_k_inverse_.resize(std::max(pk1_k_inverse_.size(), 9 * n), 0.0);
+  stiffness_.resize(std::max(stiffness_.size(), n), 0.0);
+  const float* damage = f.has_bond_field(field::bond_damage) ? f.bond(field::bond_damage) : nullptr;
+  with_influence_function(b, [&](const auto& omega) {
+    correspondence::kinematics(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates),
+                               f.get(field::current_position), nullptr, f.get(field::volume), f.get(field::horizon),
+                               damage, omega, f.get(cf::shape_tensor_inverse), f.get(cf::deformation_gradient), nullptr);
+  });
+}
+
+void CorrespondenceMaterial::compute_force(const BlockContext& b) {
+  FieldStore& f = *b.fields;
+  const float* damage = f.has_bond_field(field::bond_damage) ? f.bond(field::bond_damage) : nullptr;
+  double* k_inverse = f.get(cf::shape_tensor_inverse);
+  double* F = f.get(cf::deformation_gradient);
+  // Fdot shares the rotated-stress array, which is only filled after the rotation update.
+  double* F_dot = f.get(cf::cauchy_stress);
+  with_influence_function(b, [&](const auto& omega) {
+    correspondence::kinematics(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates),
+                               f.get(field::current_position), f.get(field::velocity), f.get(field::volume),
+                               f.get(field::horizon), damage, omega, k_inverse, F, F_dot);
+  });
+
+  const double dt = b.dt;
+  const double* V_n = f.get_old(cf::left_stretch);
+  const double* R_n = f.get_old(cf::rotation);
+  double* V = f.get(cf::left_stretch);
+  double* R = f.get(cf::rotation);
+  double* d = f.get(cf::rate_of_deformation);
+  for (int i = b.begin; i < b.end; ++i) {
+    const size_t o = 9 * static_cast<size_t>(i);
+    if (correspondence::is_released(k_inverse + o) ||
+        !correspondence::rotation_update(F + o, F_dot + o, V_n + o, R_n + o, dt, V + o, R + o, d + o)) {
+      std::copy(V_n + o, V_n + o + 9, V + o);
+      std::copy(R_n + o, R_n + o + 9, R + o);
+      std::fill(d + o, d + o + 9, 0.0);
+      std::fill(k_inverse + o, k_inverse + o + 9, 0.0);
+    }
+  }
+
+  const double* stress_n = f.get_old(cf::unrotated_stress);
+  double* stress = f.get(cf::unrotated_stress);
+  update_stress(b, dt, d, stress_n, stress);
+
+  // sigma = R sigma_unrotated R^T; P = J sigma F^-T; the force state needs P K^-1.
+  double* cauchy = f.get(cf::cauchy_stress);
+  long long released = 0;
+  const double mu = elastic_.shear, K = elastic_.bulk;
+  for (int i = b.begin; i < b.end; ++i) {
+    const size_t o = 9 * static_cast<size_t>(i);
+    double tmp[9], F_inv[9] = {0}, P[9];
+    mat3::mul_bt(stress + o, R + o, tmp);
+    mat3::mul(R + o, tmp, cauchy + o);
+    double* A = pk1_k_inverse_.data() + o;
+    const double J = correspondence::is_released(k_inverse + o) ? 0.0 : mat3::invert(F + o, F_inv);
+    if (!(J > 0.0) || !std::isfinite(J)) {  // singular shape tensor, or an inverted point
+      std::fill(A, A + 9, 0.0);
+      std::fill(k_inverse + o, k_inverse + o + 9, 0.0);
+      ++released;
+      continue;
+    }
+    mat3::mul_bt(cauchy + o, F_inv, tmp);
+    for (int k = 0; k < 9; ++k) P[k] = J * tmp[k];
+    mat3::mul(P, k_inverse + o, A);
+    if (stabilization_ == Stab::WuRen || stabilization_ == Stab::NonuniformElastic) {
+      // The tangent shear modulus of this step's stress update: the deviatoric stress increment
+      // over twice the deviatoric strain increment (mu while elastic, less while yielding).
+      double mu_t = mu;
+      if (stabilization_ == Stab::WuRen && dt > 0.0) {
+        double de[9], ds[9], dsig[9];
+        for (int k = 0; k < 9; ++k) de[k] = dt * d[o + k], dsig[k] = stress[o + k] - stress_n[o + k];
+        mat3::deviator(de, de);
+        mat3::deviator(dsig, ds);
+        const double ee = mat3::contract(de, de);
+        if (ee > 1e-30) mu_t = std::clamp(mat3::contract(ds, de) / (2.0 * ee), 0.0, mu);
+      }
+      stiffness_[i] = stabilization_coefficient_ * (K + 4.0 / 3.0 * mu_t) * mat3::trace(k_inverse + o) / 3.0;
+    }
+  }
+  if (released > warned_released_) {
+    std::fprintf(stderr,
+                 "warning: %s: %lld points carry no correspondence force (too few surviving bonds for an invertible "
+                 "shape tensor, or det F <= 0)\n",
+                 path_.c_str(), released);
+    warned_released_ = released;
+  }
+
+  correspondence::Stabilization stab;
+  if (stabilization_ == Stab::Hourglass) {
+    stab.kind = correspondence::Stabilization::Kind::Hourglass;
+    stab.hourglass_constant = hourglass_coefficient_ * 18.0 * K / M_PI;
+  } else if (stabilization_ == Stab::WuRen || stabilization_ == Stab::NonuniformElastic) {
+    stab.kind = correspondence::Stabilization::Kind::NonUniform;
+    stab.stiffness = stiffness_.data();
+  }
+  with_influence_function(b, [&](const auto& omega) {
+    correspondence::add_force(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates),
+                              f.get(field::current_position), f.get(field::volume), f.get(field::horizon), damage, omega,
+                              pk1_k_inverse_.data(), k_inverse, F, stab, f.get(field::force_density),
+                              f.get(cf::hourglass_force));
+  });
+}
+
+}  // namespace kerf

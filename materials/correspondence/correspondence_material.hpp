@@ -1,0 +1,64 @@
+#pragma once
+// The framework every correspondence material shares (Peridigm's CorrespondenceMaterial): shape
+// tensor, deformation gradient and its rate, incremental polar decomposition (Flanagan & Taylor),
+// the rotation of the stress, the force state T = omega P K^-1 xi and the stabilization of its
+// zero-energy modes. A constitutive model is a subclass that only updates the unrotated Cauchy
+// stress from the unrotated rate of deformation (update_stress) — one file and one registration
+// line, e.g. elastic_correspondence.cpp. Arithmetic in correspondence_kernels.hpp.
+#include "materials/elastic_constants.hpp"
+#include "materials/material.hpp"
+
+#include <string>
+#include <vector>
+
+namespace kerf {
+
+// Field names, as Peridigm writes them (full tensors: 9 values per point, row-major).
+namespace correspondence_field {
+inline const std::string deformation_gradient = "Deformation_Gradient";
+inline const std::string shape_tensor_inverse = "Shape_Tensor_Inverse";
+inline const std::string left_stretch = "Left_Stretch_Tensor";  // two-state
+inline const std::string rotation = "Rotation_Tensor";          // two-state
+inline const std::string rate_of_deformation = "Unrotated_Rate_Of_Deformation";
+inline const std::string unrotated_stress = "Unrotated_Cauchy_Stress";  // two-state
+inline const std::string cauchy_stress = "Cauchy_Stress";
+inline const std::string hourglass_force = "Hourglass_Force_Density";  // 3 per point
+inline const std::string von_mises = "Von_Mises_Stress";
+inline const std::string eqps = "Equivalent_Plastic_Strain";  // two-state
+}  // namespace correspondence_field
+
+// The deck parameters every correspondence model accepts (common + elastic constants +
+// stabilization); a model's spec() adds its own after these.
+ComponentSpec& add_correspondence_params(ComponentSpec& s);
+
+class CorrespondenceMaterial : public Material {
+ public:
+  CorrespondenceMaterial(const Teuchos::ParameterList& p, const std::string& path);
+
+  void declare_fields(FieldStore& f) const override;
+  void initialize(const BlockContext& b) override;
+  void compute_force(const BlockContext& b) override;
+
+  double density() const override { return density_; }
+  double bulk_modulus() const override { return elastic_.bulk; }
+
+ protected:
+  // The constitutive model, in the unrotated (corotational) frame: sigma_n+1 from sigma_n and the
+  // unrotated rate of deformation d (9 per point) over dt, for the owned points [b.begin, b.end).
+  virtual void update_stress(const BlockContext& b, double dt, const double* d, const double* stress_n,
+                             double* stress_np1) = 0;
+  virtual void declare_model_fields(FieldStore&) const {}
+  const ElasticConstants& elastic() const { return elastic_; }
+
+ private:
+  enum class Stab { None, Hourglass, WuRen, NonuniformElastic };
+  double density_;
+  ElasticConstants elastic_;
+  Stab stabilization_ = Stab::None;
+  double hourglass_coefficient_ = 0.0, stabilization_coefficient_ = 1.0;
+  std::string path_;
+  std::vector<double> pk1_k_inverse_, stiffness_;  // per local point: P K^-1 (9), G_i (1)
+  long long warned_released_ = 0;
+};
+
+}  // namespace kerf
