@@ -196,6 +196,13 @@ add_test(NAME regression.contact.no_pass_through
                  ${CMAKE_CURRENT_BINARY_DIR}/runs/contact/no_pass_through)
 set_tests_properties(regression.contact.no_pass_through PROPERTIES LABELS "regression;contact" TIMEOUT 600)
 
+# Correspondence zero-energy modes: a noisy free block's non-uniform deformation grows without
+# stabilization and stays bounded (and 100x smaller) with Wu Ren or Nonuniform Elastic.
+add_test(NAME regression.correspondence.zero_energy_modes
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/correspondence/run_zero_energy.sh $<TARGET_FILE:kerf>
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/correspondence/zero_energy_modes)
+set_tests_properties(regression.correspondence.zero_energy_modes PROPERTIES LABELS "regression;correspondence" TIMEOUT 600)
+
 # Rigid tools: reactions against mechanics (weight on a floor, rolling vs sliding friction).
 add_test(NAME regression.tools.mechanics
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/run_tools.sh $<TARGET_FILE:kerf> ${KERF_MPIEXEC}

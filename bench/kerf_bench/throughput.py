@@ -9,7 +9,7 @@ import sys
 
 from . import core
 
-MATERIALS = (("LPS", "Elastic"), ("PMB", "Elastic Bond Based"), ("PALS", "Pals"))
+MATERIALS = (("LPS", "Elastic"), ("PMB", "Elastic Bond Based"), ("PALS", "Pals"), ("CORR", "Elastic Correspondence"))
 
 # Bytes moved per directed bond update (see bench/README.md, "f"): lower bound = the per-bond
 # arrays streamed once (neighbor id 4 B, bond damage 4 B read, + 4 B written by the damage pass);
@@ -24,7 +24,9 @@ BYTES = {
 # Flops per directed bond update (sqrt and division counted as one flop each), counted from the
 # kernels' arithmetic: LPS ~40 (two bond vectors and lengths, extension, the dilatation sum, the
 # scalar force state, the force vector); PMB ~30.
-FLOPS = {"LPS": 40.0, "PMB": 30.0, "PALS": 60.0}
+# CORR (Elastic Correspondence with its default Wu Ren stabilization) ~130: the kinematics pass
+# (K, N and Ndot sums, 54 multiply-adds) and the force pass (A xi, F xi, z and both scatters).
+FLOPS = {"LPS": 40.0, "PMB": 30.0, "PALS": 60.0, "CORR": 130.0}
 
 
 def sizes(quick):
@@ -79,6 +81,6 @@ def run(runner, cfg):
                         rows.extend(runner.runs("f", case, deck, ranks=cfg.np, repeat=rep,
                                                 extra={"horizon_over_dx": 3.015}))
     for r in rows:
-        m = re.match(r"(LPS|PMB|PALS)(_cs)?_n(\d+)", r["case"])
+        m = re.match(r"(LPS|PMB|PALS|CORR)(_cs)?_n(\d+)", r["case"])
         r["material"], r["damage"], r["box"] = m.group(1), bool(m.group(2)), int(m.group(3))
     return {"rows": rows, "stream": stream(runner.tmp)}

@@ -192,4 +192,32 @@ void add_force(int begin, int end, const int* offsets, const int* neighbors, con
   }
 }
 
+// The size of the non-uniform part of the deformation around each point,
+//   n_i = sum_j omega (1 - d) |Y - F_i xi|^2 V_j / sum_j omega (1 - d) |xi|^2 V_j,
+// a squared strain: zero for every affine deformation, and what a zero-energy mode grows.
+template <class Omega>
+void nonuniform_measure(int begin, int end, const int* offsets, const int* neighbors, const double* x, const double* y,
+                        const double* volume, const double* horizon, const float* bond_damage, const Omega& omega,
+                        const double* deformation_gradient, double* measure) {
+  for (int i = begin; i < end; ++i) {
+    double num = 0.0, den = 0.0;
+    for (int b = offsets[i]; b < offsets[i + 1]; ++b) {
+      const int j = neighbors[b];
+      const double xi[3] = {x[3 * j] - x[3 * i], x[3 * j + 1] - x[3 * i + 1], x[3 * j + 2] - x[3 * i + 2]};
+      const double zeta2 = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2];
+      const double w = omega(std::sqrt(zeta2), horizon[i]) * (bond_damage ? 1.0 - bond_damage[b] : 1.0) * volume[j];
+      double Fxi[3];
+      mat3::apply(deformation_gradient + 9 * i, xi, Fxi);
+      double z2 = 0.0;
+      for (int r = 0; r < 3; ++r) {
+        const double z = y[3 * j + r] - y[3 * i + r] - Fxi[r];
+        z2 += z * z;
+      }
+      num += w * z2;
+      den += w * zeta2;
+    }
+    measure[i] = den > 0.0 ? num / den : 0.0;
+  }
+}
+
 }  // namespace kerf::correspondence

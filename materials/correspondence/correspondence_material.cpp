@@ -179,6 +179,10 @@ void CorrespondenceMaterial::compute_force(const BlockContext& b) {
                               f.get(field::current_position), f.get(field::volume), f.get(field::horizon), damage, omega,
                               pk1_k_inverse_.data(), k_inverse, F, stab, f.get(field::force_density),
                               f.get(cf::hourglass_force));
+    if (f.has(cf::nonuniform))
+      correspondence::nonuniform_measure(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates),
+                                         f.get(field::current_position), f.get(field::volume), f.get(field::horizon),
+                                         damage, omega, F, f.get(cf::nonuniform));
   });
 }
 

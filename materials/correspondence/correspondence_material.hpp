@@ -25,6 +25,7 @@ inline const std::string cauchy_stress = "Cauchy_Stress";
 inline const std::string hourglass_force = "Hourglass_Force_Density";  // 3 per point
 inline const std::string von_mises = "Von_Mises_Stress";
 inline const std::string eqps = "Equivalent_Plastic_Strain";  // two-state
+inline const std::string nonuniform = "Nonuniform_Deformation";  // on request
 }  // namespace correspondence_field
 
 // The deck parameters every correspondence model accepts (common + elastic constants +
@@ -36,6 +37,7 @@ class CorrespondenceMaterial : public Material {
   CorrespondenceMaterial(const Teuchos::ParameterList& p, const std::string& path);
 
   void declare_fields(FieldStore& f) const override;
+  std::vector<FieldSpec> optional_outputs() const override { return {{correspondence_field::nonuniform, 1}}; }
   void initialize(const BlockContext& b) override;
   void compute_force(const BlockContext& b) override;
 

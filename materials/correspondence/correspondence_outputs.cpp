@@ -23,6 +23,14 @@ OutputVariable copy_of(const std::string& name, OutputVariable::Kind kind, int c
   return v;
 }
 
+// Computed by the correspondence materials only when an output asks for it.
+OutputVariable declared(const std::string& name, const std::string& doc) {
+  OutputVariable v = copy_of(name, OutputVariable::Kind::Element, 1, doc);
+  v.requires_fields.clear();
+  v.declares = {{name, 1}};
+  return v;
+}
+
 using Kind = OutputVariable::Kind;
 namespace cf = correspondence_field;
 
@@ -38,5 +46,6 @@ KERF_REGISTER_OUTPUT(copy_of(cf::unrotated_stress, Kind::Element, 9, "unrotated 
 KERF_REGISTER_OUTPUT(copy_of(cf::hourglass_force, Kind::Nodal, 3, "force density of the correspondence stabilization (hourglass or Wu Ren), included in Force (N/m^3)"))
 KERF_REGISTER_OUTPUT(copy_of(cf::von_mises, Kind::Element, 1, "von Mises stress of the plastic correspondence models (Pa)"))
 KERF_REGISTER_OUTPUT(copy_of(cf::eqps, Kind::Element, 1, "equivalent plastic strain"))
+KERF_REGISTER_OUTPUT(declared(cf::nonuniform, "size of the non-uniform deformation around the point, sum omega |Y - F xi|^2 V / sum omega |xi|^2 V (a squared strain; zero for affine deformations, grown by zero-energy modes)"))
 
 }  // namespace kerf
