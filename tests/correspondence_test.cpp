@@ -273,3 +273,51 @@ TEST(Correspondence, RadialReturnFollowsTheAnalyticStressStrainCurve) {
   EXPECT_GT(plastic_steps, 1000);
   EXPECT_GT(eqps, 0.005);
 }
+
+TEST(Correspondence, JohnsonCookReturnMatchesTheAnalyticCurve) {
+  // Isothermal, rate-independent (C = 0), uniaxial strain eps: on the surface q = A + B eqps^n and
+  // q = 3 mu (2/3 eps - eqps). The exact eqps is found here by bisection; the update must agree.
+  cr::JohnsonCook jc;
+  jc.A = 792e6, jc.B = 510e6, jc.n = 0.26, jc.C = 0.0, jc.m = 1.03, jc.T0 = 293, jc.Tm = 1793;
+  const double K = 160e9, mu = 80e9, rate = 10.0, dt = 1e-5;
+  double sigma[9] = {0}, next[9];
+  double eqps = 0, eqps_next = 0, dg = 0;
+  const double d[9] = {rate, 0, 0, 0, 0, 0, 0, 0, 0};
+  for (int step = 1; step <= 1000; ++step) {
+    const double q = cr::johnson_cook_update(d, dt, K, mu, jc, jc.T0, sigma, next, eqps, &eqps_next, &dg);
+    std::copy(next, next + 9, sigma);
+    eqps = eqps_next;
+    const double eps = rate * dt * step;
+    double lo = 0, hi = 2.0 / 3.0 * eps;  // exact eqps: 3 mu (2/3 eps - e) = A + B e^n
+    for (int it = 0; it < 200; ++it) {
+      const double e = 0.5 * (lo + hi);
+      (3 * mu * (2.0 / 3.0 * eps - e) > jc.hardening(e) ? lo : hi) = e;
+    }
+    const double exact = 2 * mu * eps <= jc.A ? 0.0 : 0.5 * (lo + hi);
+    ASSERT_NEAR(eqps, exact, 1e-9 * eps + 1e-12) << "step " << step;
+    ASSERT_NEAR(q, exact > 0 ? jc.hardening(exact) : 2 * mu * eps, 1e-6 * jc.A) << "step " << step;
+  }
+  EXPECT_GT(eqps, 0.05);
+}
+
+TEST(Correspondence, JohnsonCookRateAndTemperatureTerms) {
+  cr::JohnsonCook jc;
+  jc.A = 806e6, jc.B = 614e6, jc.n = 0.168, jc.C = 0.0089, jc.m = 1.1, jc.T0 = 20, jc.Tm = 1540;
+  const double K = 172e9, mu = 79.6e9, dt = 1e-8;
+  // A large shear strain increment from a stress-free state: the returned von Mises stress is the
+  // flow stress at the plastic increment and rate it found (the consistency condition), to 1e-9.
+  const double d[9] = {0, 2e6, 0, 2e6, 0, 0, 0, 0, 0};  // 2e-2 shear strain in one step
+  const double zero[9] = {0};
+  double next[9], eqps = 0, dg = 0;
+  for (double T : {20.0, 500.0, 1200.0}) {
+    const double q = cr::johnson_cook_update(d, dt, K, mu, jc, T, zero, next, 0.01, &eqps, &dg);
+    ASSERT_GT(dg, 0.0);
+    EXPECT_NEAR(q, jc.flow_stress(0.01 + dg, dg / dt, T), 1e-9 * q) << "T = " << T;
+    EXPECT_GT(jc.rate_factor(dg / dt), 1.05);  // ~1e6/s: the rate term matters
+    EXPECT_NEAR(eqps, 0.01 + dg, 1e-15);
+  }
+  // At the melting temperature the point has no deviatoric strength left.
+  const double q = cr::johnson_cook_update(d, dt, K, mu, jc, jc.Tm, zero, next, 0.01, &eqps, &dg);
+  EXPECT_NEAR(q, 0.0, 1e-6 * jc.A);
+  EXPECT_NEAR(next[1], 0.0, 1e-6 * jc.A);
+}

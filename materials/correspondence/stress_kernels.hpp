@@ -64,4 +64,67 @@ inline double j2_update(const double* d, double dt, double bulk, double shear, d
   return std::sqrt(1.5 * mat3::contract(s, s));
 }
 
+// Johnson-Cook flow stress (Johnson & Cook 1983):
+//   sigma_y = (A + B eqps^n) (1 + C ln(rate / rate0)) (1 - T*^m),  T* = (T - T0) / (Tm - T0),
+// with the rate term counted only above the reference rate and T* clamped to [0, 1] (a molten
+// point has no strength).
+struct JohnsonCook {
+  double A = 0, B = 0, n = 1, C = 0, reference_rate = 1, m = 1, T0 = 0, Tm = 1;
+  double thermal(double T) const {
+    const double t = std::clamp((T - T0) / (Tm - T0), 0.0, 1.0);
+    return t <= 0.0 ? 1.0 : 1.0 - std::pow(t, m);
+  }
+  double hardening(double eqps) const { return A + (eqps > 0.0 ? B * std::pow(eqps, n) : 0.0); }
+  double rate_factor(double rate) const { return rate > reference_rate ? 1.0 + C * std::log(rate / reference_rate) : 1.0; }
+  double flow_stress(double eqps, double rate, double T) const { return hardening(eqps) * rate_factor(rate) * thermal(T); }
+};
+
+// J2 radial return with the Johnson-Cook flow stress, exact for the scalar consistency condition
+//   q* - 3 mu dg = sigma_y(eqps_n + dg, dg / dt, T_n)
+// (q* the trial von Mises stress): solved for the plastic strain increment dg by Newton's method
+// safeguarded by bisection on [0, q*/(3 mu)], to a residual of 1e-13 q*. The temperature lags one
+// step (the flow stress uses T_n); the returned plastic work heats the point afterwards. Returns
+// the von Mises stress of sigma_n+1; *plastic_increment is dg.
+inline double johnson_cook_update(const double* d, double dt, double bulk, double shear, const JohnsonCook& jc, double T_n,
+                                  const double* sigma_n, double* sigma_np1, double eqps_n, double* eqps_np1,
+                                  double* plastic_increment) {
+  hypoelastic_update(d, dt, bulk, shear, sigma_n, sigma_np1);
+  const double mean = mat3::trace(sigma_np1) / 3.0;
+  double s[9];
+  mat3::deviator(sigma_np1, s);
+  const double q_trial = std::sqrt(1.5 * mat3::contract(s, s));
+  *eqps_np1 = eqps_n;
+  *plastic_increment = 0.0;
+  const double thermal = jc.thermal(T_n);
+  if (!(q_trial > jc.hardening(eqps_n) * thermal) || !(dt > 0.0)) return q_trial;
+  auto residual = [&](double dg, double* slope) {
+    const double e = eqps_n + dg, rate = dg / dt;
+    const double h = jc.hardening(e), r = jc.rate_factor(rate);
+    const double dh = (e > 0.0 && jc.B != 0.0) ? jc.B * jc.n * std::pow(e, jc.n - 1.0) : 0.0;
+    const double dr = rate > jc.reference_rate ? jc.C / std::max(dg, 1e-300) : 0.0;
+    *slope = -3.0 * shear - thermal * (dh * r + h * dr);
+    return q_trial - 3.0 * shear * dg - h * r * thermal;
+  };
+  const double span = q_trial / (3.0 * shear);
+  double lo = 0.0, hi = span, dg = 0.5 * span;
+  for (int it = 0; it < 100; ++it) {
+    double slope = 0.0;
+    const double f = residual(dg, &slope);
+    if (std::abs(f) <= 1e-13 * q_trial) break;
+    if (f > 0.0) lo = dg;
+    else hi = dg;
+    double next = dg - f / slope;
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);  // Newton left the bracket: bisect
+    const bool done = std::abs(next - dg) <= 1e-14 * span || hi - lo <= 1e-14 * span;
+    dg = next;
+    if (done) break;
+  }
+  const double q = q_trial - 3.0 * shear * dg;
+  const double scale = q / q_trial;
+  for (int k = 0; k < 9; ++k) sigma_np1[k] = s[k] * scale + (k % 4 == 0 ? mean : 0.0);
+  *eqps_np1 = eqps_n + dg;
+  *plastic_increment = dg;
+  return q;
+}
+
 }  // namespace kerf::correspondence
