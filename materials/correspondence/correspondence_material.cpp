@@ -158,7 +158,7 @@ void CorrespondenceMaterial::compute_force(const BlockContext& b) {
       stiffness_[i] = stabilization_coefficient_ * (K + 4.0 / 3.0 * mu_t) * mat3::trace(k_inverse + o) / 3.0;
     }
   }
-  if (released > warned_released_) {
+  if (released > 2 * warned_released_) {  // first time, then each doubling: a few lines, not one per step
     std::fprintf(stderr,
                  "warning: %s: %lld points carry no correspondence force (too few surviving bonds for an invertible "
                  "shape tensor, or det F <= 0)\n",

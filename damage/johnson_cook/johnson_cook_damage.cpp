@@ -1,0 +1,116 @@
+// `Johnson Cook`: ductile damage accumulated per point from the equivalent plastic strain of a
+// plastic correspondence material (Johnson Cook Correspondence, Elastic Plastic or Isotropic
+// Hardening Correspondence), D = sum d_eqps / eps_f(triaxiality, rate, temperature). A point whose
+// D reaches the Critical Damage fails: all its bonds break, so it is released (carries no force),
+// and every neighbor's shape tensor and deformation gradient are rebuilt from the bonds that
+// survive (the seed's neighbor-particle reconstruction; the correspondence kinematics weight bonds
+// by 1 - bond damage). A neighbor left without an invertible shape tensor is released too.
+//
+// Order within a step, chosen so that any rank count gives the same answer: first the bonds of
+// points that failed by the previous step break (their D, ghosts included, was imported at the
+// start of this evaluation), then the owned points' D grows by the plastic strain of the last
+// step. A failure therefore takes effect one step after D reaches the threshold.
+#include "core/errors.hpp"
+#include "damage/damage_model.hpp"
+#include "damage/johnson_cook/johnson_cook_damage_kernels.hpp"
+#include "io/output_variables.hpp"
+
+#include <algorithm>
+
+namespace kerf {
+
+namespace {
+
+const std::string kDuctileDamage = "Ductile_Damage";  // D per point (halo: neighbors read it)
+const std::string kEqpsSeen = "Ductile_Damage_Eqps";  // eqps already counted into D
+const std::string kEqps = "Equivalent_Plastic_Strain";
+const std::string kCauchy = "Cauchy_Stress";
+const std::string kTemperature = "Temperature";
+
+class JohnsonCookDamage : public DamageModel {
+ public:
+  static ComponentSpec spec() {
+    return ComponentSpec("Johnson Cook",
+                         "ductile damage per point, D = sum d_eqps / eps_f with the Johnson-Cook failure strain "
+                         "[D1 + D2 exp(D3 triaxiality)][1 + D4 ln(rate/rate0)][1 + D5 T*]; needs a plastic "
+                         "correspondence material")
+        .required_string("Damage Model", "the damage model")
+        .required_double("D1", "", "failure strain constant D1")
+        .required_double("D2", "", "failure strain constant D2")
+        .required_double("D3", "", "triaxiality exponent D3")
+        .optional_double("D4", 0.0, "", "strain-rate constant D4")
+        .optional_double("D5", 0.0, "", "temperature constant D5")
+        .optional_double("Reference Strain Rate", 1.0, "1/s", "rate0", 0.0, true)
+        .optional_double("Reference Temperature", 0.0, "K", "T0 of T* (with D5; the material's Temperature is used)")
+        .optional_double("Melting Temperature", 1.0, "K", "Tm of T*")
+        .optional_double("Critical Damage", 1.0, "", "D at which a point fails", 0.0, true);
+  }
+  JohnsonCookDamage(const Teuchos::ParameterList& p, const std::string& path) {
+    p_.D1 = get_double(p, "D1", path), p_.D2 = get_double(p, "D2", path), p_.D3 = get_double(p, "D3", path);
+    p_.D4 = get_double(p, "D4", path), p_.D5 = get_double(p, "D5", path);
+    p_.reference_rate = get_double(p, "Reference Strain Rate", path);
+    p_.T0 = get_double(p, "Reference Temperature", path), p_.Tm = get_double(p, "Melting Temperature", path);
+    if (p_.D5 != 0.0 && !(p_.Tm > p_.T0))
+      throw DeckError(join_path(path, "Melting Temperature"),
+                      "value " + format_number(p_.Tm) + " must exceed the Reference Temperature " + format_number(p_.T0));
+    critical_ = get_double(p, "Critical Damage", path);
+    path_ = path;
+  }
+
+  void declare_fields(FieldStore& f) const override {
+    f.declare_bond_field(field::bond_damage);
+    f.declare({kDuctileDamage, 1, /*halo=*/true});
+    f.declare({kEqpsSeen, 1});
+  }
+
+  long long update_bond_damage(const BlockContext& b) override {
+    FieldStore& f = *b.fields;
+    if (!f.has(kEqps) || !f.has(kCauchy))
+      throw RunError(path_ + ": the Johnson Cook damage model needs a plastic correspondence material (one with "
+                             "Equivalent_Plastic_Strain), e.g. 'Johnson Cook Correspondence', on its blocks");
+    double* D = f.get(kDuctileDamage);
+    float* bond_damage = f.bond(field::bond_damage);
+    long long broken = 0;
+    for (int i = b.begin; i < b.end; ++i)
+      for (int k = b.offsets[i]; k < b.offsets[i + 1]; ++k)
+        if (bond_damage[k] < 1.0f && (D[i] >= critical_ || D[b.neighbors[k]] >= critical_)) bond_damage[k] = 1.0f, ++broken;
+    const double* eqps = f.get(kEqps);
+    const double* sigma = f.get(kCauchy);
+    const double* T = f.has(kTemperature) ? f.get(kTemperature) : nullptr;
+    double* seen = f.get(kEqpsSeen);
+    for (int i = b.begin; i < b.end; ++i) {
+      const double increment = eqps[i] - seen[i];
+      if (!(increment > 0.0)) continue;
+      const double rate = b.dt > 0.0 ? increment / b.dt : 0.0;
+      const double eps_f = johnson_cook_damage::failure_strain(p_, johnson_cook_damage::triaxiality(sigma + 9 * i), rate,
+                                                               T ? T[i] : p_.T0);
+      D[i] = std::min(D[i] + increment / eps_f, critical_);
+      seen[i] = eqps[i];
+    }
+    return broken;
+  }
+
+ private:
+  johnson_cook_damage::Parameters p_;
+  double critical_ = 1.0;
+  std::string path_;
+};
+
+}  // namespace
+
+KERF_REGISTER(DamageModel, "Johnson Cook", JohnsonCookDamage)
+
+KERF_REGISTER_OUTPUT([] {
+  OutputVariable v;
+  v.name = kDuctileDamage;
+  v.kind = OutputVariable::Kind::Element;
+  v.doc = "Johnson-Cook ductile damage D of the point (1: failed, its bonds broken)";
+  v.requires_fields = {kDuctileDamage};
+  v.compute = [](const OutputContext& c, double* out) {
+    const double* D = c.fields->get(kDuctileDamage);
+    std::copy(D, D + c.dec->num_owned, out);
+  };
+  return v;
+}())
+
+}  // namespace kerf

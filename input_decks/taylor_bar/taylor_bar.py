@@ -1,0 +1,414 @@
+#!/usr/bin/python3
+"""Taylor bar impact: a 42CrMo4 cylinder hits a rigid frictionless wall at 287 m/s
+(../../../shared/REFERENCE.md). One command writes the point cloud and the deck, runs kerf and
+reduces the last Exodus record to the final length and impact-face diameter.
+
+  /usr/bin/python3 taylor_bar.py --variant coarse|medium|fine [--material NAME] [--run] [--plot-only]
+                                 [--kerf build/kerf] [--np 1] [--out DIR]
+
+  (no --run)     write DIR/taylor_bar.yaml and DIR/taylor_bar.txt only
+  --run          write them, run kerf in DIR, post-process
+  --plot-only    post-process DIR/taylor_bar.e again (no writing, no run)
+
+DIR is results/<variant> (results/<variant>_<material> for a material other than the default).
+Post-processing writes results/<tag>.csv (one row per output record), results/<tag>_history.png
+(length and face diameter against time) and results/<tag>_side.png (r against z, final state).
+
+The plots need Debian's python3-matplotlib, hence /usr/bin/python3. The Exodus file is read with
+ncdump (no netCDF4 module needed).
+"""
+import argparse, csv, math, os, re, subprocess, sys, time
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+# ---- the scene (REFERENCE.md) -------------------------------------------------------------
+L0 = 32.4e-3        # bar length (m)
+R0 = 3.2e-3         # bar radius (m)
+SPEED = 287.0       # impact speed (m/s), towards -z
+T_END = 80e-6       # final time (s)
+OUTPUT_EVERY = 1e-6  # target interval between output records (s)
+E, NU, RHO = 206.9e9, 0.3, 7830.0
+REF_LENGTH = (26.52e-3, 26.56e-3)     # reference FEM, final length (m)
+REF_DIAMETER = (11.15e-3, 11.22e-3)   # reference FEM, impact-face diameter (m)
+
+VARIANTS = {  # lattice spacing dx (m)
+    "coarse": R0 / 4,   # 0.8 mm
+    "medium": R0 / 6,   # 0.533 mm
+    "fine": R0 / 8,     # 0.4 mm
+}
+HORIZON_FACTOR = 3.015   # horizon = 3.015 dx
+SAFETY = 0.8             # Verlet safety factor
+PENALTY_FACTOR = 10.0    # wall penalty stiffness = PENALTY_FACTOR * K / dx^2 (docs: "about 10 K / dx^2")
+GAP_FACTOR = 1e-3        # the bar's impact face starts GAP_FACTOR * dx above the wall
+
+# ---- materials: switching model is a change of dictionary ------------------------------------
+# Every entry is written into the deck's material list as "name: value" after Material Model.
+DEFAULT_MATERIAL = "Elastic Plastic Correspondence"
+MATERIALS = {
+    # Stand-in until Johnson-Cook lands: J2 perfect plasticity at the JC initial yield stress A.
+    "Elastic Plastic Correspondence": {
+        "Density": RHO,
+        "Young's Modulus": E,
+        "Poisson's Ratio": NU,
+        "Yield Stress": 806e6,
+    },
+    # The target model (not in Kerf yet: the parameter names are the planned ones).
+    # sigma_y = (A + B eps_p^n)(1 + C ln(epsdot/epsdot0))(1 - T*^m), T* = (T - Tr)/(Tm - Tr);
+    # temperatures in kelvin (T0 = 20 C = 293.15 K, Tm = 1540 C = 1813.15 K; only differences
+    # and the homologous temperature enter).
+    "Johnson Cook Correspondence": {
+        "Density": RHO,
+        "Young's Modulus": E,
+        "Poisson's Ratio": NU,
+        "Yield Stress": 806e6,                # A
+        "Hardening Constant": 614e6,          # B
+        "Hardening Exponent": 0.168,          # n
+        "Strain Rate Constant": 0.0089,       # C
+        "Reference Strain Rate": 1.0,         # epsdot0 (1/s)
+        "Thermal Softening Exponent": 1.1,    # m
+        "Reference Temperature": 293.15,      # Tr = T0 (K)
+        "Melting Temperature": 1813.15,       # Tm (K)
+        "Specific Heat": 460.0,               # Cp (J/(kg K))
+        "Taylor Quinney Coefficient": 0.9,    # fraction of plastic work turned into heat
+    },
+}
+
+
+def bulk_modulus(params):
+    return params["Young's Modulus"] / (3.0 * (1.0 - 2.0 * params["Poisson's Ratio"]))
+
+
+def tag_of(variant, material):
+    if material == DEFAULT_MATERIAL:
+        return variant
+    return variant + "_" + re.sub(r"[^a-z0-9]+", "_", material.lower()).strip("_")
+
+
+# ---- the point cloud --------------------------------------------------------------------------
+def lattice(dx, gap):
+    """Cell-centred cubic lattice: points at ((i+1/2)dx, (j+1/2)dx, gap + (k+1/2)dx), kept when
+    the point (its cell's centre) lies inside the cylinder r <= R0, gap <= z <= gap + L0 (the
+    PdQuickGrid convention: a cell belongs to the body when its centre does). Because the contact
+    with the wall acts on a ball of half a cell around each point, the bar's face (not its first
+    point layer) starts at z = gap. L0/dx and R0/dx need not be whole numbers: the lattice body
+    is then a little longer or shorter than L0 (see measured_initial in the output)."""
+    tol = 1e-9
+    nr = int(math.ceil(R0 / dx)) + 1
+    nz = int(math.floor(L0 / dx + 0.5 + tol))  # layers whose centre (k+1/2)dx <= L0
+    c = (np.arange(-nr, nr) + 0.5) * dx
+    X, Y = np.meshgrid(c, c, indexing="ij")
+    keep = X ** 2 + Y ** 2 <= (R0 * (1 + tol)) ** 2
+    xs, ys = X[keep], Y[keep]
+    zs = gap + (np.arange(nz) + 0.5) * dx
+    pts = np.array([(x, y, z) for z in zs for x, y in zip(xs, ys)])
+    return pts, len(xs), nz
+
+
+def write_mesh(path, pts, dx, per_layer, nz):
+    vol = dx ** 3
+    with open(path, "w") as f:
+        f.write("# Taylor bar: cylinder R0 = %g m, L0 = %g m along z on a cubic lattice dx = %.6g m\n" % (R0, L0, dx))
+        f.write("# %d points (%d per layer x %d layers); columns: x y z block volume\n" % (len(pts), per_layer, nz))
+        for x, y, z in pts:
+            f.write("%.9e %.9e %.9e 1 %.9e\n" % (x, y, z, vol))
+
+
+# ---- the stable time step, as kerf estimates it (solvers/stable_time_step.cpp) ---------------
+def stable_dt(dx, K, k_penalty):
+    """Silling-Askari: dt = sqrt(2 rho / sum_j V_j c / |xi|), c = 18 K / (pi delta^4), smallest
+    at an interior point (full neighbourhood); combined with the wall penalty,
+    1/dt^2 = 1/dt_bonds^2 + 1/dt_pen^2, dt_pen = 2 sqrt(rho / k)."""
+    delta = HORIZON_FACTOR * dx
+    m = int(math.ceil(HORIZON_FACTOR))
+    s = 0.0
+    for i in range(-m, m + 1):
+        for j in range(-m, m + 1):
+            for k in range(-m, m + 1):
+                r = math.sqrt(i * i + j * j + k * k) * dx
+                if 0 < r <= delta:
+                    s += 1.0 / r
+    c = 18.0 * K / (math.pi * delta ** 4)
+    dt_bonds = math.sqrt(2.0 * RHO / (dx ** 3 * c * s))
+    dt_pen = 2.0 * math.sqrt(RHO / k_penalty)
+    return 1.0 / math.sqrt(1.0 / dt_bonds ** 2 + 1.0 / dt_pen ** 2), dt_bonds, dt_pen
+
+
+def output_frequency(dt):
+    """Steps between records, about OUTPUT_EVERY; where possible one that divides the step count
+    so that the last record falls on the final time (kerf writes only steps divisible by it)."""
+    nsteps = int(math.floor(T_END / dt))
+    target = max(1, int(round(OUTPUT_EVERY / dt)))
+    for d in sorted(range(max(1, int(0.75 * target)), int(1.34 * target) + 2), key=lambda d: abs(d - target)):
+        if nsteps % d == 0:
+            return d, nsteps
+    return target, nsteps
+
+
+# ---- the deck ----------------------------------------------------------------------------------
+def yaml_value(v):
+    if isinstance(v, str):
+        return '"%s"' % v
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    return repr(float(v)) if isinstance(v, float) else str(v)
+
+
+def deck_text(variant, material, dx, gap, k_penalty, freq):
+    params = MATERIALS[material]
+    mat = "".join("      %s: %s\n" % (k, yaml_value(v)) for k, v in params.items())
+    return """\
+# Taylor bar impact (generated by taylor_bar.py --variant {variant} --material "{material}"):
+# 42CrMo4 cylinder R0 = {R0} m, L0 = {L0} m, axis along z, hitting a rigid frictionless wall
+# (the half space z < 0) at {speed} m/s. Reference FEM (Johnson-Cook): final length 26.52-26.56 mm,
+# impact-face diameter 11.15-11.22 mm.
+Peridigm:
+  Discretization:
+    Type: "Text File"
+    Input Mesh File: "taylor_bar.txt"
+  Materials:
+    Bar Material:
+      Material Model: "{material}"
+{mat}  Blocks:
+    Bar:
+      Block Names: "block_1"
+      Material: "Bar Material"
+      Horizon: {horizon}
+  Rigid Bodies:
+    Wall:
+      Shape: "Half Space"
+      Normal X: 0.0
+      Normal Y: 0.0
+      Normal Z: 1.0
+      Position Z: "0.0"
+      Penalty Stiffness: {kpen}
+      Friction Coefficient: 0.0
+  Boundary Conditions:
+    Impact Velocity:
+      Type: "Initial Velocity"
+      Block: "block_1"
+      Coordinate: "z"
+      Value: "{vz}"
+  Solver:
+    Initial Time: 0.0
+    Final Time: {tend}
+    Verlet:
+      Safety Factor: {safety}
+  Output:
+    Output Filename: "taylor_bar"
+    Output Frequency: {freq}
+    Output Variables:
+      Displacement: true
+      Velocity: true
+      Global_Kinetic_Energy: true
+""".format(variant=variant, material=material, R0=R0, L0=L0, speed=SPEED, mat=mat,
+           horizon=repr(HORIZON_FACTOR * dx), kpen="%.6e" % k_penalty, vz=repr(-SPEED), tend=repr(T_END),
+           safety=repr(SAFETY), freq=freq)
+
+
+# ---- reading Exodus through ncdump -------------------------------------------------------------
+def ncdump_vars(path, names):
+    """{name: 1-D numpy array (or list of strings for char variables)} from `ncdump -v`."""
+    text = subprocess.run(["ncdump", "-v", ",".join(names), path], capture_output=True, text=True, check=True).stdout
+    data = text[text.index("\ndata:") + 6:]
+    out = {}
+    for m in re.finditer(r"^ (\w+) =\s*(.*?);\s*$", data, re.S | re.M):
+        name, body = m.group(1), m.group(2)
+        if name not in names:
+            continue
+        if '"' in body:
+            out[name] = re.findall(r'"([^"]*)"', body)
+        else:
+            out[name] = np.array([float(v) if v.strip() != "_" else np.nan
+                                  for v in body.replace("\n", " ").split(",") if v.strip()])
+    return out
+
+
+def read_exodus(path):
+    header = subprocess.run(["ncdump", "-h", path], capture_output=True, text=True, check=True).stdout
+    n = int(re.search(r"num_nodes = (\d+)", header).group(1))
+    names = ncdump_vars(path, ["name_nod_var"])["name_nod_var"]
+    idx = {nm.strip(): k + 1 for k, nm in enumerate(names)}  # 1-based, as vals_nod_var<k>
+    want = ["DisplacementX", "DisplacementY", "DisplacementZ"]
+    missing = [w for w in want if w not in idx]
+    if missing:
+        sys.exit("taylor_bar.py: %s has no %s (nodal variables: %s)" % (path, missing, names))
+    separate = re.search(r"vals_nod_var1\(", header) is not None  # one netCDF variable per nodal variable
+    vars_ = ["time_whole", "coordx", "coordy", "coordz"]
+    vars_ += ["vals_nod_var%d" % idx[w] for w in want] if separate else ["vals_nod_var"]
+    d = ncdump_vars(path, vars_)
+    t = d["time_whole"]
+    X = np.stack([d["coordx"], d["coordy"], d["coordz"]], axis=1)
+    if separate:
+        U = np.stack([d["vals_nod_var%d" % idx[w]].reshape(len(t), n) for w in want], axis=2)
+    else:
+        nv = len(names)
+        allv = d["vals_nod_var"].reshape(len(t), nv, n)
+        U = np.stack([allv[:, idx[w] - 1, :] for w in want], axis=2)
+    return t, X, U
+
+
+# ---- measures --------------------------------------------------------------------------------
+def measure(Y, dx):
+    """Final length and impact-face diameter of the deformed points Y (n x 3).
+
+    Convention: each point stands for a cubic cell of width dx, so the bar's surface lies half a
+    spacing beyond its outermost points; a point-to-point extent is therefore one dx short of the
+    body's. length = (max z - min z) + dx; face diameter = 2 max r + dx over the points within
+    dx of the lowest z (r the distance from the bar's axis x = y = 0; the scene is symmetric
+    and frictionless, so the axis stays there). The raw extents (without the dx) are returned
+    too."""
+    z = Y[:, 2]
+    zmin = z.min()
+    raw_length = z.max() - zmin
+    face = z <= zmin + dx
+    r = np.hypot(Y[face, 0], Y[face, 1])
+    raw_diameter = 2.0 * r.max()
+    return raw_length + dx, raw_diameter + dx, raw_length, raw_diameter
+
+
+def pct(value, band):
+    """Percentage error against the middle of the reference band."""
+    mid = 0.5 * (band[0] + band[1])
+    return 100.0 * (value - mid) / mid
+
+
+def postprocess(out, results, tag, dx, material, run_info=None):
+    exo = os.path.join(out, "taylor_bar.e")
+    if not os.path.exists(exo):
+        sys.exit("taylor_bar.py: no %s (run with --run first)" % exo)
+    t, X, U = read_exodus(exo)
+    rows = []
+    for r in range(len(t)):
+        L, D, Lraw, Draw = measure(X + U[r], dx)
+        rows.append(dict(time=t[r], length=L, face_diameter=D, raw_length=Lraw, raw_face_diameter=Draw))
+    csv_path = os.path.join(results, tag + ".csv")
+    with open(csv_path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["time_s", "length_m", "face_diameter_m", "raw_length_m", "raw_face_diameter_m"])
+        for row in rows:
+            w.writerow(["%.6e" % row[k] for k in ("time", "length", "face_diameter", "raw_length", "raw_face_diameter")])
+    first, last = rows[0], rows[-1]
+    print("Taylor bar, %s (dx = %.4g mm), material \"%s\"" % (tag, dx * 1e3, material))
+    if run_info:
+        print("  run: %s" % run_info)
+    print("  last record: t = %.4g us (%d records)" % (last["time"] * 1e6, len(rows)))
+    print("  initial lattice body (t = 0, same convention): length %.3f mm (L0 %.2f), diameter %.3f mm (2 R0 %.2f)"
+          % (first["length"] * 1e3, L0 * 1e3, first["face_diameter"] * 1e3, 2 * R0 * 1e3))
+    print("  %-22s %10s %10s %16s %9s" % ("", "Kerf", "raw", "reference", "error"))
+    for name, key, band in (("final length (mm)", "length", REF_LENGTH),
+                            ("face diameter (mm)", "face_diameter", REF_DIAMETER)):
+        print("  %-22s %10.3f %10.3f %8.2f-%-7.2f %+8.1f%%" % (name, last[key] * 1e3, last["raw_" + key] * 1e3,
+                                                              band[0] * 1e3, band[1] * 1e3, pct(last[key], band)))
+    print("  (Kerf = extent of the points + dx, raw = extent of the points; error against the middle of the band)")
+    print("  wrote %s" % csv_path)
+    plot(rows, X + U[-1], X, dx, results, tag, material)
+    return rows
+
+
+def plot(rows, Y, X, dx, results, tag, material):
+    try:
+        import matplotlib
+    except ImportError:
+        print("taylor_bar.py: no python3-matplotlib (Debian's, for /usr/bin/python3): no PNGs written")
+        return
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    t = [r["time"] * 1e6 for r in rows]
+    fig, axs = plt.subplots(2, 1, figsize=(6.4, 6.4), sharex=True)
+    for ax, key, band, label in ((axs[0], "length", REF_LENGTH, "length (mm)"),
+                                 (axs[1], "face_diameter", REF_DIAMETER, "impact-face diameter (mm)")):
+        ax.plot(t, [r[key] * 1e3 for r in rows], "-", label="Kerf (points + dx)")
+        ax.plot(t, [r["raw_" + key] * 1e3 for r in rows], ":", lw=0.9, label="raw point extent")
+        ax.axhspan(band[0] * 1e3, band[1] * 1e3, color="0.75", alpha=0.6, label="reference FEM, final")
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    axs[1].set_xlabel("time (us)")
+    axs[0].set_title("Taylor bar, %s (dx = %.3g mm), %s" % (tag, dx * 1e3, material), fontsize=9)
+    fig.tight_layout()
+    fig.savefig(os.path.join(results, tag + "_history.png"), dpi=110)
+    plt.close(fig)
+
+    fig, ax = plt.subplots(figsize=(5.2, 6.4))
+    ax.scatter(np.hypot(X[:, 0], X[:, 1]) * 1e3, X[:, 2] * 1e3, s=3, c="0.8", label="initial")
+    ax.scatter(np.hypot(Y[:, 0], Y[:, 1]) * 1e3, Y[:, 2] * 1e3, s=4, c="C0", label="final (t = %.3g us)" % t[-1])
+    ax.axhspan(REF_LENGTH[0] * 1e3, REF_LENGTH[1] * 1e3, color="C3", alpha=0.3, label="reference final length")
+    ax.axvspan(REF_DIAMETER[0] * 0.5e3, REF_DIAMETER[1] * 0.5e3, color="C2", alpha=0.3,
+               label="reference face radius")
+    ax.axhline(0, color="k", lw=1.5)
+    ax.set_xlabel("r (mm)")
+    ax.set_ylabel("z (mm)")
+    ax.set_aspect("equal")
+    ax.set_xlim(left=0)
+    ax.set_title("Taylor bar side view, %s" % tag, fontsize=9)
+    ax.legend(fontsize=7, loc="upper right")
+    fig.tight_layout()
+    fig.savefig(os.path.join(results, tag + "_side.png"), dpi=110)
+    plt.close(fig)
+    print("  wrote %s, %s" % (os.path.join(results, tag + "_history.png"), os.path.join(results, tag + "_side.png")))
+
+
+# ---- main --------------------------------------------------------------------------------------
+def main():
+    a = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    a.add_argument("--variant", default="coarse", choices=list(VARIANTS))
+    a.add_argument("--material", default=DEFAULT_MATERIAL, choices=list(MATERIALS))
+    a.add_argument("--run", action="store_true", help="run kerf and post-process")
+    a.add_argument("--plot-only", action="store_true", help="post-process an earlier run again")
+    a.add_argument("--kerf", default=os.path.join(HERE, "..", "..", "build", "kerf"))
+    a.add_argument("--np", type=int, default=1, help="MPI ranks (the shared 2-core machine: keep 1)")
+    a.add_argument("--out", default=None, help="run folder (default results/<variant>[_<material>])")
+    args = a.parse_args()
+
+    dx = VARIANTS[args.variant]
+    tag = tag_of(args.variant, args.material)
+    results = os.path.join(HERE, "results")
+    out = args.out or os.path.join(results, tag)
+    os.makedirs(out, exist_ok=True)
+    if args.plot_only:
+        postprocess(out, results, tag, dx, args.material)
+        return
+
+    gap = GAP_FACTOR * dx
+    K = bulk_modulus(MATERIALS[args.material])
+    k_penalty = PENALTY_FACTOR * K / dx ** 2
+    dt, dt_bonds, dt_pen = stable_dt(dx, K, k_penalty)
+    dt *= SAFETY
+    freq, nsteps = output_frequency(dt)
+    pts, per_layer, nz = lattice(dx, gap)
+    write_mesh(os.path.join(out, "taylor_bar.txt"), pts, dx, per_layer, nz)
+    with open(os.path.join(out, "taylor_bar.yaml"), "w") as f:
+        f.write(deck_text(args.variant, args.material, dx, gap, k_penalty, freq))
+    print("wrote %s/taylor_bar.{yaml,txt}: %d points (%d per layer x %d layers), dx = %.4g mm, horizon %.4g mm"
+          % (out, len(pts), per_layer, nz, dx * 1e3, HORIZON_FACTOR * dx * 1e3))
+    print("expected dt = %.4g s (bonds %.4g, wall penalty %.4g, x %.2g): %d steps, a record every %d steps (%.3g us)"
+          % (dt, dt_bonds, dt_pen, SAFETY, nsteps, freq, freq * dt * 1e6))
+    if not args.run:
+        return
+
+    cmd = [os.path.abspath(args.kerf), "taylor_bar.yaml"]
+    if args.np > 1:
+        cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-n", str(args.np)] + cmd
+    start = time.time()
+    with open(os.path.join(out, "kerf.log"), "w") as log:
+        r = subprocess.run(cmd, cwd=out, stdout=log, stderr=subprocess.STDOUT, text=True)
+    wall = time.time() - start
+    logtext = open(os.path.join(out, "kerf.log")).read().replace("\r", "\n")
+    if r.returncode != 0:
+        sys.exit("kerf failed (exit %d); the end of %s/kerf.log:\n%s" % (r.returncode, out, logtext[-3000:]))
+    m_dt = re.search(r"Verlet: dt = (\S+) s", logtext)
+    m_steps = re.search(r"kerf: (\d+) points, (\d+) bonds .*?, (\d+) steps on (\d+) rank", logtext)
+    info = "%.1f s wall" % wall
+    if m_steps:
+        info += ", %s points, %s bonds, %s steps on %s rank(s)" % m_steps.groups()
+    if m_dt:
+        info += ", dt = %s s" % m_dt.group(1)
+        if abs(float(m_dt.group(1)) - dt) > 1e-5 * dt:
+            info += " (this script expected %.6g s: the output interval may be off)" % dt
+    postprocess(out, results, tag, dx, args.material, info)
+
+
+if __name__ == "__main__":
+    main()
