@@ -54,6 +54,10 @@ class Material {
   virtual void linearize(const BlockContext& block) {}
   virtual void add_tangent_diagonal(const BlockContext& block, double* diagonal) {}
 
+  // True for rate-form models (correspondence): their stress update integrates the velocity
+  // gradient over the step, so a solver must supply a velocity consistent with the step.
+  virtual bool rate_form() const { return false; }
+
   virtual double density() const = 0;
   // Bulk modulus for the Silling-Askari stable time step estimate.
   virtual double bulk_modulus() const = 0;

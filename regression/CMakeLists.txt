@@ -203,6 +203,13 @@ add_test(NAME regression.correspondence.zero_energy_modes
                  ${CMAKE_CURRENT_BINARY_DIR}/runs/correspondence/zero_energy_modes)
 set_tests_properties(regression.correspondence.zero_energy_modes PROPERTIES LABELS "regression;correspondence" TIMEOUT 600)
 
+# Taylor bar (issue 6), coarse variant: 42CrMo4 Johnson-Cook bar at 287 m/s on a rigid wall,
+# final length within 3% and face diameter within 10% of the reference FEM, and stable (the fine
+# variant, within 2% and 5%, is a benchmark: input_decks/taylor_bar/README.md).
+add_test(NAME regression.taylor_bar.coarse
+         COMMAND bash -c "py=python3; [ -x /usr/bin/python3 ] && py=/usr/bin/python3; \"$py\" '${CMAKE_SOURCE_DIR}/input_decks/taylor_bar/taylor_bar.py' --variant coarse --run --check 0.03 0.10 --kerf '$<TARGET_FILE:kerf>' --out '${CMAKE_CURRENT_BINARY_DIR}/runs/taylor_bar/coarse'")
+set_tests_properties(regression.taylor_bar.coarse PROPERTIES LABELS "regression;correspondence" TIMEOUT 600)
+
 # Rigid tools: reactions against mechanics (weight on a floor, rolling vs sliding friction).
 add_test(NAME regression.tools.mechanics
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/run_tools.sh $<TARGET_FILE:kerf> ${KERF_MPIEXEC}

@@ -4,15 +4,16 @@
 reduces the last Exodus record to the final length and impact-face diameter.
 
   /usr/bin/python3 taylor_bar.py --variant coarse|medium|fine [--material NAME] [--run] [--plot-only]
-                                 [--kerf build/kerf] [--np 1] [--out DIR]
+                                 [--stabilization NAME] [--kerf build/kerf] [--np 1] [--out DIR]
 
   (no --run)     write DIR/taylor_bar.yaml and DIR/taylor_bar.txt only
   --run          write them, run kerf in DIR, post-process
   --plot-only    post-process DIR/taylor_bar.e again (no writing, no run)
 
-DIR is results/<variant> (results/<variant>_<material> for a material other than the default).
-Post-processing writes results/<tag>.csv (one row per output record), results/<tag>_history.png
-(length and face diameter against time) and results/<tag>_side.png (r against z, final state).
+DIR is results/<tag>, tag = <variant>, with _<material> and _<stabilization> appended when
+they are not the defaults. Post-processing writes results/<tag>.csv (one row per output record),
+results/<tag>_history.png (length, face diameter and kinetic energy against time) and
+results/<tag>_side.png (r against z, initial and final states).
 
 The plots need Debian's python3-matplotlib, hence /usr/bin/python3. The Exodus file is read with
 ncdump (no netCDF4 module needed).
@@ -38,23 +39,26 @@ VARIANTS = {  # lattice spacing dx (m)
     "medium": R0 / 6,   # 0.533 mm
     "fine": R0 / 8,     # 0.4 mm
 }
-HORIZON_FACTOR = 3.015   # horizon = 3.015 dx
+# horizon = 2.015 dx: at 3.015 dx the nonlocal smoothing of the mushroom is wider (face diameter
+# -9% at the medium spacing against -6% at 2.015 dx); 2.015 dx converges to the reference.
+HORIZON_FACTOR = 2.015
 SAFETY = 0.8             # Verlet safety factor
 PENALTY_FACTOR = 10.0    # wall penalty stiffness = PENALTY_FACTOR * K / dx^2 (docs: "about 10 K / dx^2")
 GAP_FACTOR = 1e-3        # the bar's impact face starts GAP_FACTOR * dx above the wall
 
 # ---- materials: switching model is a change of dictionary ------------------------------------
 # Every entry is written into the deck's material list as "name: value" after Material Model.
-DEFAULT_MATERIAL = "Elastic Plastic Correspondence"
+DEFAULT_MATERIAL = "Johnson Cook Correspondence"
 MATERIALS = {
-    # Stand-in until Johnson-Cook lands: J2 perfect plasticity at the JC initial yield stress A.
+    # J2 perfect plasticity at the JC initial yield stress A: a comparison, not the reference model.
     "Elastic Plastic Correspondence": {
         "Density": RHO,
         "Young's Modulus": E,
         "Poisson's Ratio": NU,
         "Yield Stress": 806e6,
     },
-    # The target model (not in Kerf yet: the parameter names are the planned ones).
+    # The target model (Kerf's names, kerf --parameters "Johnson Cook Correspondence"; Initial
+    # Temperature is left to its default, the reference temperature).
     # sigma_y = (A + B eps_p^n)(1 + C ln(epsdot/epsdot0))(1 - T*^m), T* = (T - Tr)/(Tm - Tr);
     # temperatures in kelvin (T0 = 20 C = 293.15 K, Tm = 1540 C = 1813.15 K; only differences
     # and the homologous temperature enter).
@@ -76,14 +80,35 @@ MATERIALS = {
 }
 
 
+# Zero-energy-mode control of the correspondence models (docs: kerf --parameters "Elastic
+# Plastic Correspondence"); "Automatic" writes nothing (Kerf's default, Wu Ren). Added to the
+# material's entries, so it applies to any correspondence model above.
+STABILIZATIONS = {
+    "Automatic": {},
+    "Wu Ren": {"Stabilization Type": "Wu Ren"},
+    "Nonuniform Elastic": {"Stabilization Type": "Nonuniform Elastic"},
+    "Littlewood Hourglass": {"Stabilization Type": "Littlewood Hourglass", "Hourglass Coefficient": 0.02},
+    "None": {"Stabilization Type": "None"},
+}
+
+
+def slug(s):
+    return re.sub(r"[^a-z0-9]+", "_", s.lower()).strip("_")
+
+
 def bulk_modulus(params):
     return params["Young's Modulus"] / (3.0 * (1.0 - 2.0 * params["Poisson's Ratio"]))
 
 
-def tag_of(variant, material):
-    if material == DEFAULT_MATERIAL:
-        return variant
-    return variant + "_" + re.sub(r"[^a-z0-9]+", "_", material.lower()).strip("_")
+def tag_of(variant, material, stabilization, coefficient=None):
+    tag = variant
+    if material != DEFAULT_MATERIAL:
+        tag += "_" + slug(material)
+    if stabilization != "Automatic":
+        tag += "_" + slug(stabilization)
+    if coefficient is not None:
+        tag += "_c%g" % coefficient
+    return tag
 
 
 # ---- the point cloud --------------------------------------------------------------------------
@@ -155,11 +180,14 @@ def yaml_value(v):
     return repr(float(v)) if isinstance(v, float) else str(v)
 
 
-def deck_text(variant, material, dx, gap, k_penalty, freq):
-    params = MATERIALS[material]
+def deck_text(variant, material, stabilization, dx, gap, k_penalty, freq, coefficient=None):
+    params = dict(MATERIALS[material], **STABILIZATIONS[stabilization])
+    if coefficient is not None:
+        params["Stabilization Coefficient"] = coefficient
     mat = "".join("      %s: %s\n" % (k, yaml_value(v)) for k, v in params.items())
     return """\
-# Taylor bar impact (generated by taylor_bar.py --variant {variant} --material "{material}"):
+# Taylor bar impact (generated by taylor_bar.py --variant {variant} --material "{material}"
+#   --stabilization "{stabilization}"):
 # 42CrMo4 cylinder R0 = {R0} m, L0 = {L0} m, axis along z, hitting a rigid frictionless wall
 # (the half space z < 0) at {speed} m/s. Reference FEM (Johnson-Cook): final length 26.52-26.56 mm,
 # impact-face diameter 11.15-11.22 mm.
@@ -202,7 +230,7 @@ Peridigm:
       Displacement: true
       Velocity: true
       Global_Kinetic_Energy: true
-""".format(variant=variant, material=material, R0=R0, L0=L0, speed=SPEED, mat=mat,
+""".format(variant=variant, material=material, stabilization=stabilization, R0=R0, L0=L0, speed=SPEED, mat=mat,
            horizon=repr(HORIZON_FACTOR * dx), kpen="%.6e" % k_penalty, vz=repr(-SPEED), tend=repr(T_END),
            safety=repr(SAFETY), freq=freq)
 
@@ -237,8 +265,16 @@ def read_exodus(path):
     separate = re.search(r"vals_nod_var1\(", header) is not None  # one netCDF variable per nodal variable
     vars_ = ["time_whole", "coordx", "coordy", "coordz"]
     vars_ += ["vals_nod_var%d" % idx[w] for w in want] if separate else ["vals_nod_var"]
+    globals_ = []
+    if "name_glo_var" in header:
+        globals_ = [g.strip() for g in ncdump_vars(path, ["name_glo_var"])["name_glo_var"]]
+        vars_.append("vals_glo_var")
     d = ncdump_vars(path, vars_)
     t = d["time_whole"]
+    G = {}
+    if globals_:
+        gv = d["vals_glo_var"].reshape(len(t), len(globals_))
+        G = {name: gv[:, k] for k, name in enumerate(globals_)}
     X = np.stack([d["coordx"], d["coordy"], d["coordz"]], axis=1)
     if separate:
         U = np.stack([d["vals_nod_var%d" % idx[w]].reshape(len(t), n) for w in want], axis=2)
@@ -246,7 +282,7 @@ def read_exodus(path):
         nv = len(names)
         allv = d["vals_nod_var"].reshape(len(t), nv, n)
         U = np.stack([allv[:, idx[w] - 1, :] for w in want], axis=2)
-    return t, X, U
+    return t, X, U, G
 
 
 # ---- measures --------------------------------------------------------------------------------
@@ -278,19 +314,22 @@ def postprocess(out, results, tag, dx, material, run_info=None):
     exo = os.path.join(out, "taylor_bar.e")
     if not os.path.exists(exo):
         sys.exit("taylor_bar.py: no %s (run with --run first)" % exo)
-    t, X, U = read_exodus(exo)
+    t, X, U, G = read_exodus(exo)
+    ke = G.get("Global_Kinetic_Energy", np.full(len(t), np.nan))
     rows = []
     for r in range(len(t)):
         L, D, Lraw, Draw = measure(X + U[r], dx)
-        rows.append(dict(time=t[r], length=L, face_diameter=D, raw_length=Lraw, raw_face_diameter=Draw))
+        rows.append(dict(time=t[r], length=L, face_diameter=D, raw_length=Lraw, raw_face_diameter=Draw,
+                         kinetic_energy=ke[r]))
     csv_path = os.path.join(results, tag + ".csv")
     with open(csv_path, "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["time_s", "length_m", "face_diameter_m", "raw_length_m", "raw_face_diameter_m"])
+        w.writerow(["time_s", "length_m", "face_diameter_m", "raw_length_m", "raw_face_diameter_m", "kinetic_energy_J"])
         for row in rows:
-            w.writerow(["%.6e" % row[k] for k in ("time", "length", "face_diameter", "raw_length", "raw_face_diameter")])
+            w.writerow(["%.6e" % row[k] for k in ("time", "length", "face_diameter", "raw_length", "raw_face_diameter",
+                                                   "kinetic_energy")])
     first, last = rows[0], rows[-1]
-    print("Taylor bar, %s (dx = %.4g mm), material \"%s\"" % (tag, dx * 1e3, material))
+    print("Taylor bar, %s (dx = %.4g mm), material %s" % (tag, dx * 1e3, material))
     if run_info:
         print("  run: %s" % run_info)
     print("  last record: t = %.4g us (%d records)" % (last["time"] * 1e6, len(rows)))
@@ -302,6 +341,16 @@ def postprocess(out, results, tag, dx, material, run_info=None):
         print("  %-22s %10.3f %10.3f %8.2f-%-7.2f %+8.1f%%" % (name, last[key] * 1e3, last["raw_" + key] * 1e3,
                                                               band[0] * 1e3, band[1] * 1e3, pct(last[key], band)))
     print("  (Kerf = extent of the points + dx, raw = extent of the points; error against the middle of the band)")
+    # A sound run loses kinetic energy to plastic work and keeps only the rebound's: energy that
+    # grows again after its minimum by more than 5% of the initial comes from an instability.
+    if np.all(np.isfinite(ke)) and ke[0] > 0:
+        k_min = int(np.argmin(ke))
+        print("  kinetic energy: %.1f J at t = 0, %.2f J at its minimum (t = %.3g us), %.2f J at the end"
+              % (ke[0], ke[k_min], t[k_min] * 1e6, ke[-1]))
+        if ke[k_min:].max() - ke[k_min] > 0.05 * ke[0]:
+            k_max = k_min + int(np.argmax(ke[k_min:]))
+            print("  WARNING: the kinetic energy grows again after its minimum (to %.1f J at t = %.3g us): the run is "
+                  "unstable and its final shape is not to be trusted" % (ke[k_max], t[k_max] * 1e6))
     print("  wrote %s" % csv_path)
     plot(rows, X + U[-1], X, dx, results, tag, material)
     return rows
@@ -316,7 +365,7 @@ def plot(rows, Y, X, dx, results, tag, material):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     t = [r["time"] * 1e6 for r in rows]
-    fig, axs = plt.subplots(2, 1, figsize=(6.4, 6.4), sharex=True)
+    fig, axs = plt.subplots(3, 1, figsize=(6.4, 8.0), sharex=True, gridspec_kw=dict(height_ratios=[3, 3, 1.6]))
     for ax, key, band, label in ((axs[0], "length", REF_LENGTH, "length (mm)"),
                                  (axs[1], "face_diameter", REF_DIAMETER, "impact-face diameter (mm)")):
         ax.plot(t, [r[key] * 1e3 for r in rows], "-", label="Kerf (points + dx)")
@@ -325,8 +374,11 @@ def plot(rows, Y, X, dx, results, tag, material):
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
-    axs[1].set_xlabel("time (us)")
-    axs[0].set_title("Taylor bar, %s (dx = %.3g mm), %s" % (tag, dx * 1e3, material), fontsize=9)
+    axs[2].semilogy(t, [max(r["kinetic_energy"], 1e-3) for r in rows], "k-", lw=0.9)
+    axs[2].set_ylabel("kinetic energy (J)")
+    axs[2].grid(alpha=0.3)
+    axs[2].set_xlabel("time (us)")
+    axs[0].set_title("Taylor bar, %s (dx = %.3g mm)\n%s" % (tag, dx * 1e3, material), fontsize=9)
     fig.tight_layout()
     fig.savefig(os.path.join(results, tag + "_history.png"), dpi=110)
     plt.close(fig)
@@ -341,9 +393,9 @@ def plot(rows, Y, X, dx, results, tag, material):
     ax.set_xlabel("r (mm)")
     ax.set_ylabel("z (mm)")
     ax.set_aspect("equal")
-    ax.set_xlim(left=0)
-    ax.set_title("Taylor bar side view, %s" % tag, fontsize=9)
-    ax.legend(fontsize=7, loc="upper right")
+    ax.set_xlim(0, max(1.15 * np.hypot(Y[:, 0], Y[:, 1]).max() * 1e3, REF_DIAMETER[1] * 0.5e3 + 3 * dx * 1e3))
+    ax.set_title("Taylor bar side view, %s\n%s" % (tag, material), fontsize=8)
+    ax.legend(fontsize=7, loc="center right")
     fig.tight_layout()
     fig.savefig(os.path.join(results, tag + "_side.png"), dpi=110)
     plt.close(fig)
@@ -355,20 +407,35 @@ def main():
     a = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     a.add_argument("--variant", default="coarse", choices=list(VARIANTS))
     a.add_argument("--material", default=DEFAULT_MATERIAL, choices=list(MATERIALS))
+    a.add_argument("--stabilization", default="Automatic", choices=list(STABILIZATIONS),
+                   help="zero-energy-mode control of the correspondence model (default: Kerf's, Wu Ren)")
+    a.add_argument("--coefficient", type=float, default=None,
+                   help="Stabilization Coefficient of Wu Ren / Nonuniform Elastic (default: the material's)")
+    a.add_argument("--horizon-factor", type=float, default=None, help="horizon / dx (default %g)" % HORIZON_FACTOR)
     a.add_argument("--run", action="store_true", help="run kerf and post-process")
+    a.add_argument("--check", nargs=2, type=float, metavar=("LENGTH_TOL", "DIAMETER_TOL"),
+                   help="with --run: exit 1 unless the final length and face diameter are within these fractions of "
+                        "the reference and the run stayed stable (the regression test)")
     a.add_argument("--plot-only", action="store_true", help="post-process an earlier run again")
     a.add_argument("--kerf", default=os.path.join(HERE, "..", "..", "build", "kerf"))
     a.add_argument("--np", type=int, default=1, help="MPI ranks (the shared 2-core machine: keep 1)")
     a.add_argument("--out", default=None, help="run folder (default results/<variant>[_<material>])")
     args = a.parse_args()
+    if args.horizon_factor:
+        globals()["HORIZON_FACTOR"] = args.horizon_factor
 
     dx = VARIANTS[args.variant]
-    tag = tag_of(args.variant, args.material)
+    tag = tag_of(args.variant, args.material, args.stabilization, args.coefficient)
+    if args.horizon_factor:
+        tag += "_h%g" % args.horizon_factor
     results = os.path.join(HERE, "results")
     out = args.out or os.path.join(results, tag)
+    if args.out:  # a run elsewhere (the regression test) keeps its CSV and PNGs there too
+        results = os.path.abspath(out)
     os.makedirs(out, exist_ok=True)
+    label = args.material + ("" if args.stabilization == "Automatic" else ", " + args.stabilization)
     if args.plot_only:
-        postprocess(out, results, tag, dx, args.material)
+        postprocess(out, results, tag, dx, label)
         return
 
     gap = GAP_FACTOR * dx
@@ -380,7 +447,7 @@ def main():
     pts, per_layer, nz = lattice(dx, gap)
     write_mesh(os.path.join(out, "taylor_bar.txt"), pts, dx, per_layer, nz)
     with open(os.path.join(out, "taylor_bar.yaml"), "w") as f:
-        f.write(deck_text(args.variant, args.material, dx, gap, k_penalty, freq))
+        f.write(deck_text(args.variant, args.material, args.stabilization, dx, gap, k_penalty, freq, args.coefficient))
     print("wrote %s/taylor_bar.{yaml,txt}: %d points (%d per layer x %d layers), dx = %.4g mm, horizon %.4g mm"
           % (out, len(pts), per_layer, nz, dx * 1e3, HORIZON_FACTOR * dx * 1e3))
     print("expected dt = %.4g s (bonds %.4g, wall penalty %.4g, x %.2g): %d steps, a record every %d steps (%.3g us)"
@@ -407,7 +474,24 @@ def main():
         info += ", dt = %s s" % m_dt.group(1)
         if abs(float(m_dt.group(1)) - dt) > 1e-5 * dt:
             info += " (this script expected %.6g s: the output interval may be off)" % dt
-    postprocess(out, results, tag, dx, args.material, info)
+    rows = postprocess(out, results, tag, dx, label, info)
+    if args.check:
+        check(rows, *args.check)
+
+
+def check(rows, length_tol, diameter_tol):
+    """The regression test's verdict: final length and face diameter within the given fractions of
+    the reference band's middle, and no kinetic energy regained after its minimum (stability)."""
+    last = rows[-1]
+    errors = {"length": abs(pct(last["length"], REF_LENGTH)) / 100, "diameter": abs(pct(last["face_diameter"], REF_DIAMETER)) / 100}
+    ke = np.array([r["kinetic_energy"] for r in rows])
+    k_min = int(np.argmin(ke))
+    stable = bool(np.all(np.isfinite(ke))) and ke[k_min:].max() - ke[k_min] <= 0.05 * ke[0]
+    ok = errors["length"] <= length_tol and errors["diameter"] <= diameter_tol and stable
+    print("check: length error %.1f%% (limit %.1f%%), diameter error %.1f%% (limit %.1f%%), %s: %s" % (
+        100 * errors["length"], 100 * length_tol, 100 * errors["diameter"], 100 * diameter_tol,
+        "stable" if stable else "UNSTABLE", "ok" if ok else "FAILED"))
+    sys.exit(0 if ok else 1)
 
 
 if __name__ == "__main__":

@@ -36,8 +36,9 @@ ComponentSpec& add_correspondence_params(ComponentSpec& s) {
                     "Hourglass when the deck gives 'Hourglass Coefficient' (as Peridigm), else Wu Ren",
                     {kAutomatic, kWuRen, kNonuniformElastic, kHourglass, kNone});
   s.optional_double("Stabilization Coefficient", 1.0, "",
-                    "scale of the 'Wu Ren' and 'Nonuniform Elastic' stiffness G = c (K + 4/3 mu_t) tr(K^-1)/3; "
-                    "1 makes a non-uniform mode as stiff as a uniform strain of the same size",
+                    "scale of the 'Wu Ren' and 'Nonuniform Elastic' stiffness G = c (K + 4/3 mu) (mu_t / mu) "
+                    "tr(K^-1)/3 (mu_t = mu for Nonuniform Elastic); 1 makes a non-uniform mode as stiff as a uniform "
+                    "strain of the same size",
                     0.0);
   return s;
 }
@@ -144,18 +145,14 @@ void CorrespondenceMaterial::compute_force(const BlockContext& b) {
     for (int k = 0; k < 9; ++k) P[k] = J * tmp[k];
     mat3::mul(P, k_inverse + o, A);
     if (stabilization_ == Stab::WuRen || stabilization_ == Stab::NonuniformElastic) {
-      // The tangent shear modulus of this step's stress update: the deviatoric stress increment
-      // over twice the deviatoric strain increment (mu while elastic, less while yielding).
-      double mu_t = mu;
-      if (stabilization_ == Stab::WuRen && dt > 0.0) {
-        double de[9], ds[9], dsig[9];
-        for (int k = 0; k < 9; ++k) de[k] = dt * d[o + k], dsig[k] = stress[o + k] - stress_n[o + k];
-        mat3::deviator(de, de);
-        mat3::deviator(dsig, ds);
-        const double ee = mat3::contract(de, de);
-        if (ee > 1e-30) mu_t = std::clamp(mat3::contract(ds, de) / (2.0 * ee), 0.0, mu);
-      }
-      stiffness_[i] = stabilization_coefficient_ * (K + 4.0 / 3.0 * mu_t) * mat3::trace(k_inverse + o) / 3.0;
+      // The tangent shear modulus of the material's current state (mu while elastic, less once
+      // it yields). A function of the state, not of this step's increment: it only decreases as
+      // plastic strain grows, so the stabilization can dissipate but never pump energy in (a
+      // stiffness that toggled between elastic and plastic values from step to step would).
+      // The whole stiffness follows mu_t / mu: a yielding metal's flow (isochoric, non-uniform on
+      // the horizon's scale) is not resisted by its elastic bulk modulus.
+      const double mu_t = stabilization_ == Stab::WuRen ? tangent_shear_modulus(f, i) : mu;
+      stiffness_[i] = stabilization_coefficient_ * (K + 4.0 / 3.0 * mu) * (mu_t / mu) * mat3::trace(k_inverse + o) / 3.0;
     }
   }
   if (released > 2 * warned_released_) {  // first time, then each doubling: a few lines, not one per step

@@ -41,6 +41,7 @@ class CorrespondenceMaterial : public Material {
   void initialize(const BlockContext& b) override;
   void compute_force(const BlockContext& b) override;
 
+  bool rate_form() const override { return true; }
   double density() const override { return density_; }
   double bulk_modulus() const override { return elastic_.bulk; }
 
@@ -50,6 +51,9 @@ class CorrespondenceMaterial : public Material {
   virtual void update_stress(const BlockContext& b, double dt, const double* d, const double* stress_n,
                              double* stress_np1) = 0;
   virtual void declare_model_fields(FieldStore&) const {}
+  // The tangent shear modulus of point i's current state, for the Wu Ren stabilization: the
+  // elastic shear modulus unless the model softens (plasticity: mu H' / (H' + 3 mu)).
+  virtual double tangent_shear_modulus(const FieldStore&, int) const { return elastic_.shear; }
   const ElasticConstants& elastic() const { return elastic_; }
 
  private:

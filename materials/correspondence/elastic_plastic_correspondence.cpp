@@ -18,6 +18,8 @@ class ElasticPlasticCorrespondence : public PlasticCorrespondence {
       : PlasticCorrespondence(p, path), yield_(get_double(p, "Yield Stress", path)) {}
 
  protected:
+  double hardening_slope(const FieldStore&, int) const override { return 0.0; }
+
   void update_stress(const BlockContext& b, double dt, const double* d, const double* stress_n, double* stress_np1) override {
     FieldStore& f = *b.fields;
     const double* eqps_n = f.get_old(correspondence_field::eqps);

@@ -40,6 +40,8 @@ class IsotropicHardeningCorrespondence : public PlasticCorrespondence {
   }
 
  protected:
+  double hardening_slope(const FieldStore&, int) const override { return hardening_; }
+
   void update_stress(const BlockContext& b, double dt, const double* d, const double* stress_n, double* stress_np1) override {
     FieldStore& f = *b.fields;
     const double* x = f.get(field::coordinates);

@@ -8,6 +8,7 @@
 #include "materials/correspondence/stress_kernels.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace kerf {
 
@@ -66,6 +67,13 @@ class JohnsonCookCorrespondence : public PlasticCorrespondence {
   void declare_model_fields(FieldStore& f) const override {
     PlasticCorrespondence::declare_model_fields(f);
     f.declare({kTemperature, 1, false, false, /*two_state=*/true});
+  }
+
+  // Strain hardening at the current temperature (the rate factor taken as 1).
+  double hardening_slope(const FieldStore& f, int i) const override {
+    const double e = f.get(correspondence_field::eqps)[i];
+    const double slope = e > 0.0 ? jc_.B * jc_.n * std::pow(e, jc_.n - 1.0) : INFINITY;
+    return slope * jc_.thermal(f.get(kTemperature)[i]);
   }
 
   void update_stress(const BlockContext& b, double dt, const double* d, const double* stress_n, double* stress_np1) override {

@@ -65,6 +65,9 @@ class Implicit : public Solver {
     const double* vol = s.fields.get(field::volume);
     const double* rho = s.fields.get(field::density);
     BCState bc = s.bc_state();
+    for (const auto& b : s.blocks)
+      if (b.material->rate_form())
+        throw NotSupported(path_, "Implicit", "with a rate-form (correspondence) material on block " + b.name + "; use QuasiStatic or Verlet");
     ImplicitSystem system(s, linear_);
     const bool log = s.rank == 0 && !rc.quiet;
     // u, v and a of the last step are in the field store: a resumed list goes on from there.
