@@ -203,6 +203,13 @@ add_test(NAME regression.correspondence.zero_energy_modes
                  ${CMAKE_CURRENT_BINARY_DIR}/runs/correspondence/zero_energy_modes)
 set_tests_properties(regression.correspondence.zero_energy_modes PROPERTIES LABELS "regression;correspondence" TIMEOUT 600)
 
+# Correspondence local gradient at essential boundaries: a clamped column's layer-mean stress
+# matches F / A at least twice as well near the ends with it.
+add_test(NAME regression.correspondence.local_gradient
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/correspondence/run_local_gradient.sh $<TARGET_FILE:kerf>
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/correspondence/local_gradient)
+set_tests_properties(regression.correspondence.local_gradient PROPERTIES LABELS "regression;correspondence" TIMEOUT 600)
+
 # Taylor bar (issue 6), coarse variant: 42CrMo4 Johnson-Cook bar at 287 m/s on a rigid wall,
 # final length within 3% and face diameter within 10% of the reference FEM, and stable (the fine
 # variant, within 2% and 5%, is a benchmark: input_decks/taylor_bar/README.md).

@@ -16,22 +16,26 @@
 namespace kerf::correspondence {
 
 // K^-1, F and (when `v` is given) Fdot for owned points [begin, end), in one pass over the bonds.
+// `support` (optional, per point): bonds longer than support[i] are left out of point i's sums
+// (the local gradient of points at essential boundaries and contact surfaces; infinity elsewhere).
 // Returns the number of points whose shape tensor is singular (fewer than three independent
 // surviving bonds): their K^-1 is set to zero, which marks them released (see is_released), and
 // their F and Fdot to the identity and zero.
 template <class Omega>
 int kinematics(int begin, int end, const int* offsets, const int* neighbors, const double* x, const double* y,
                const double* v, const double* volume, const double* horizon, const float* bond_damage,
-               const Omega& omega, double* k_inverse, double* deformation_gradient, double* deformation_gradient_rate) {
+               const Omega& omega, double* k_inverse, double* deformation_gradient, double* deformation_gradient_rate,
+               const double* support = nullptr) {
   int singular = 0;
   for (int i = begin; i < end; ++i) {
     double K[9] = {0}, N[9] = {0}, Ndot[9] = {0};
     for (int b = offsets[i]; b < offsets[i + 1]; ++b) {
       const int j = neighbors[b];
       const double xi[3] = {x[3 * j] - x[3 * i], x[3 * j + 1] - x[3 * i + 1], x[3 * j + 2] - x[3 * i + 2]};
+      const double zeta = std::sqrt(xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2]);
+      if (support && zeta > support[i]) continue;  // a local-gradient point: only its nearest bonds
       const double Y[3] = {y[3 * j] - y[3 * i], y[3 * j + 1] - y[3 * i + 1], y[3 * j + 2] - y[3 * i + 2]};
-      const double w = omega(std::sqrt(xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2]), horizon[i]) *
-                       (bond_damage ? 1.0 - bond_damage[b] : 1.0) * volume[j];
+      const double w = omega(zeta, horizon[i]) * (bond_damage ? 1.0 - bond_damage[b] : 1.0) * volume[j];
       for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) K[3 * r + c] += w * xi[r] * xi[c], N[3 * r + c] += w * Y[r] * xi[c];
       if (v) {
@@ -141,12 +145,13 @@ struct Stabilization {
 // Adds the force densities of T_ij = omega (1 - d) A_i xi (A_i = P_i K_i^-1, 9 per point) and of
 // the stabilization: +T V_j on i and -T V_i on j (owned and ghost j: the caller sums ghosts into
 // their owners). The stabilization's share is also added to `stabilization_force` (Peridigm's
-// Hourglass_Force_Density). Released points (K^-1 = 0) contribute nothing.
+// Hourglass_Force_Density). Released points (K^-1 = 0) contribute nothing; `support` as in
+// kinematics.
 template <class Omega>
 void add_force(int begin, int end, const int* offsets, const int* neighbors, const double* x, const double* y,
                const double* volume, const double* horizon, const float* bond_damage, const Omega& omega,
                const double* pk1_k_inverse, const double* k_inverse, const double* deformation_gradient,
-               const Stabilization& stab, double* force, double* stabilization_force) {
+               const Stabilization& stab, double* force, double* stabilization_force, const double* support = nullptr) {
   using Kind = Stabilization::Kind;
   for (int i = begin; i < end; ++i) {
     if (is_released(k_inverse + 9 * i)) continue;
@@ -159,6 +164,7 @@ void add_force(int begin, int end, const int* offsets, const int* neighbors, con
       const int j = neighbors[b];
       const double xi[3] = {x[3 * j] - x[3 * i], x[3 * j + 1] - x[3 * i + 1], x[3 * j + 2] - x[3 * i + 2]};
       const double zeta = std::sqrt(xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2]);
+      if (support && zeta > support[i]) continue;  // the same bonds as the point's F
       const double w = omega(zeta, horizon[i]) * (bond_damage ? 1.0 - bond_damage[b] : 1.0);
       if (w == 0.0) continue;
       double t[3];
@@ -198,13 +204,14 @@ void add_force(int begin, int end, const int* offsets, const int* neighbors, con
 template <class Omega>
 void nonuniform_measure(int begin, int end, const int* offsets, const int* neighbors, const double* x, const double* y,
                         const double* volume, const double* horizon, const float* bond_damage, const Omega& omega,
-                        const double* deformation_gradient, double* measure) {
+                        const double* deformation_gradient, double* measure, const double* support = nullptr) {
   for (int i = begin; i < end; ++i) {
     double num = 0.0, den = 0.0;
     for (int b = offsets[i]; b < offsets[i + 1]; ++b) {
       const int j = neighbors[b];
       const double xi[3] = {x[3 * j] - x[3 * i], x[3 * j + 1] - x[3 * i + 1], x[3 * j + 2] - x[3 * i + 2]};
       const double zeta2 = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2];
+      if (support && zeta2 > support[i] * support[i]) continue;
       const double w = omega(std::sqrt(zeta2), horizon[i]) * (bond_damage ? 1.0 - bond_damage[b] : 1.0) * volume[j];
       double Fxi[3];
       mat3::apply(deformation_gradient + 9 * i, xi, Fxi);

@@ -6,6 +6,7 @@
 #include "materials/material_common.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace kerf {
@@ -35,6 +36,14 @@ ComponentSpec& add_correspondence_params(ComponentSpec& s) {
                     "the elastic stiffness), 'Littlewood Hourglass' (Peridigm's), 'None'. 'Automatic': Littlewood "
                     "Hourglass when the deck gives 'Hourglass Coefficient' (as Peridigm), else Wu Ren",
                     {kAutomatic, kWuRen, kNonuniformElastic, kHourglass, kNone});
+  s.optional_bool("Local Gradient", false,
+                  "Wu & Ren's mixed local/nonlocal gradient: points with a prescribed displacement, and points a "
+                  "rigid tool or contact pushed in the last step, compute F (and carry force) from their bonds "
+                  "shorter than 'Local Gradient Radius' only, so kinematic constraints act at the points");
+  s.optional_double("Local Gradient Radius", 1.5, "spacings",
+                    "support of the local gradient, in units of the point's spacing cbrt(V) (1.5: the 18 face and "
+                    "edge neighbors of a cubic lattice)",
+                    1.0);
   s.optional_double("Stabilization Coefficient", 1.0, "",
                     "scale of the 'Wu Ren' and 'Nonuniform Elastic' stiffness G = c (K + 4/3 mu) (mu_t / mu) "
                     "tr(K^-1)/3 (mu_t = mu for Nonuniform Elastic); 1 makes a non-uniform mode as stiff as a uniform "
@@ -58,6 +67,30 @@ CorrespondenceMaterial::CorrespondenceMaterial(const Teuchos::ParameterList& p, 
     throw DeckError(join_path(path, "Hourglass Coefficient"),
                     "missing: 'Stabilization Type' is 'Littlewood Hourglass', which needs its coefficient (typical 0.02)");
   if (stabilization_ == Stab::Hourglass && hourglass_coefficient_ == 0.0) stabilization_ = Stab::None;
+  local_gradient_ = get_bool(p, "Local Gradient", path);
+  local_radius_ = get_double(p, "Local Gradient Radius", path);
+}
+
+// Which points use the local gradient this step (support = local radius) and which the full
+// horizon (support = infinity): the points whose displacement is prescribed (found once) and the
+// points contact or a rigid tool pushed in the last step. Making a whole horizon-wide layer local
+// was tried and is worse (docs/correspondence.md, "Local gradient").
+const double* CorrespondenceMaterial::update_support(const BlockContext& b) {
+  if (!local_gradient_) return nullptr;
+  FieldStore& f = *b.fields;
+  if (near_boundary_.size() < static_cast<size_t>(b.num_local)) near_boundary_.resize(b.num_local, 0);
+  if (!boundary_found_[b.begin]) {
+    const double* e = f.get(field::essential_boundary);
+    for (int i = b.begin; i < b.end; ++i) near_boundary_[i] = e[i] > 0.0;
+    boundary_found_[b.begin] = true;
+  }
+  const double* contact = f.has("Contact_Force_Density") ? f.get("Contact_Force_Density") : nullptr;
+  const double* volume = f.get(field::volume);
+  for (int i = b.begin; i < b.end; ++i) {
+    const bool touched = contact && (contact[3 * i] != 0.0 || contact[3 * i + 1] != 0.0 || contact[3 * i + 2] != 0.0);
+    support_[i] = near_boundary_[i] || touched ? local_radius_ * std::cbrt(volume[i]) * (1.0 + 1e-9) : INFINITY;
+  }
+  return support_.data();
 }
 
 void CorrespondenceMaterial::declare_fields(FieldStore& f) const {
@@ -70,6 +103,7 @@ void CorrespondenceMaterial::declare_fields(FieldStore& f) const {
   f.declare({cf::unrotated_stress, 9, false, false, true});
   f.declare({cf::cauchy_stress, 9});
   f.declare({cf::hourglass_force, 3, false, /*sum_ghosts=*/true});
+  if (local_gradient_) f.declare({field::essential_boundary, 1});
   declare_model_fields(f);
 }
 
@@ -82,6 +116,7 @@ void CorrespondenceMaterial::initialize(const BlockContext& b) {
   const size_t n = static_cast<size_t>(b.num_local);
   pk1_k_inverse_.resize(std::max(pk1_k_inverse_.size(), 9 * n), 0.0);
   stiffness_.resize(std::max(stiffness_.size(), n), 0.0);
+  support_.resize(std::max(support_.size(), n), INFINITY);
   const float* damage = f.has_bond_field(field::bond_damage) ? f.bond(field::bond_damage) : nullptr;
   with_influence_function(b, [&](const auto& omega) {
     correspondence::kinematics(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates),
@@ -97,10 +132,11 @@ void CorrespondenceMaterial::compute_force(const BlockContext& b) {
   double* F = f.get(cf::deformation_gradient);
   // Fdot shares the rotated-stress array, which is only filled after the rotation update.
   double* F_dot = f.get(cf::cauchy_stress);
+  const double* support = update_support(b);
   with_influence_function(b, [&](const auto& omega) {
     correspondence::kinematics(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates),
                                f.get(field::current_position), f.get(field::velocity), f.get(field::volume),
-                               f.get(field::horizon), damage, omega, k_inverse, F, F_dot);
+                               f.get(field::horizon), damage, omega, k_inverse, F, F_dot, support);
   });
 
   const double dt = b.dt;
@@ -175,11 +211,11 @@ void CorrespondenceMaterial::compute_force(const BlockContext& b) {
     correspondence::add_force(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates),
                               f.get(field::current_position), f.get(field::volume), f.get(field::horizon), damage, omega,
                               pk1_k_inverse_.data(), k_inverse, F, stab, f.get(field::force_density),
-                              f.get(cf::hourglass_force));
+                              f.get(cf::hourglass_force), support);
     if (f.has(cf::nonuniform))
       correspondence::nonuniform_measure(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates),
                                          f.get(field::current_position), f.get(field::volume), f.get(field::horizon),
-                                         damage, omega, F, f.get(cf::nonuniform));
+                                         damage, omega, F, f.get(cf::nonuniform), support);
   });
 }
 

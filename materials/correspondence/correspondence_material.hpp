@@ -8,6 +8,7 @@
 #include "materials/elastic_constants.hpp"
 #include "materials/material.hpp"
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -63,7 +64,14 @@ class CorrespondenceMaterial : public Material {
   Stab stabilization_ = Stab::None;
   double hourglass_coefficient_ = 0.0, stabilization_coefficient_ = 1.0;
   std::string path_;
-  std::vector<double> pk1_k_inverse_, stiffness_;  // per local point: P K^-1 (9), G_i (1)
+  // The support of each point's bonds this step (local gradient), or null when not enabled.
+  const double* update_support(const BlockContext& b);
+
+  std::vector<double> pk1_k_inverse_, stiffness_, support_;  // per local point: P K^-1 (9), G_i, support
+  bool local_gradient_ = false;
+  double local_radius_ = 1.5;
+  std::vector<char> near_boundary_;
+  std::map<int, bool> boundary_found_;  // per block (first owned point): constrained points found
   long long warned_released_ = 0;
 };
 

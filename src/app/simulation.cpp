@@ -592,6 +592,17 @@ void Simulation::build_scene() {
   }(), s.dec.num_owned);
   s.horizon_of_cloud = std::move(horizon);
   if (s.contact) s.contact->bind(s);
+  if (s.fields.has(field::essential_boundary)) {
+    // The points whose displacement some condition prescribes (the marking rule of the implicit
+    // solvers), for models that treat them specially (the correspondence local gradient).
+    const size_t n3 = 3 * static_cast<size_t>(s.dec.num_owned);
+    std::vector<double> du(n3, 0.0);
+    std::vector<char> prescribed(n3, 0);
+    BCState bc = s.bc_state();
+    for (auto& c : s.conditions) c->set_displacement_increment(bc, 0.0, 0.0, du.data(), prescribed.data());
+    double* e = s.fields.get(field::essential_boundary);
+    for (int i = 0; i < s.dec.num_owned; ++i) e[i] = (prescribed[3 * i] || prescribed[3 * i + 1] || prescribed[3 * i + 2]) ? 1.0 : 0.0;
+  }
   s.initialize_models();
 }
 

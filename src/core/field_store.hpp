@@ -74,6 +74,9 @@ inline const std::string body_force = "Body_Force";
 inline const std::string density = "Density";
 inline const std::string damage = "Damage";
 inline const std::string bond_damage = "Bond_Damage";
+// 1 on points where a boundary condition prescribes a displacement component, else 0; filled by
+// the framework before the models initialize, only when a model declares it.
+inline const std::string essential_boundary = "Essential_Boundary";
 }  // namespace field
 
 }  // namespace kerf
