@@ -6,11 +6,12 @@ import shutil
 import sys
 import tempfile
 
-from . import accuracy, core, report, skip, stability, throughput
+from . import accuracy, core, machining, report, skip, stability, throughput
 
-ALL = "abcdefghi"
+ALL = "abcdefghij"
 TITLES = {"a": "a_anchor", "b": "b_points", "c": "c_horizon", "d": "d_neighbor_search", "e": "e_accuracy",
-          "f": "f_throughput", "g": "g_growth_plots", "h": "h_stability", "i": "i_skip"}
+          "f": "f_throughput", "g": "g_growth_plots", "h": "h_stability", "i": "i_skip",
+          "j": "j_correspondence"}
 
 
 def main():
@@ -80,6 +81,10 @@ def run_all(cfg, only, started, outdir, tmp):
             sections.append(report.section_g(results, outdir, files))
         elif b == "h":
             sections.append(report.section_h(stability.run(runner, cfg), outdir, cfg, files))
+        elif b == "j":
+            res = machining.run(runner, cfg)
+            failed += sum(1 for r in res["taylor"] if not r["ok"])
+            sections.append(report.section_j(res, outdir, cfg, files))
         elif b == "i":
             res = skip.run(runner, cfg)
             failed += sum(1 for r in res["rows"] if not r["ok"])

@@ -2,6 +2,7 @@
 import csv
 import math
 import os
+import re
 
 from . import accuracy, core, plots, skip, stability, throughput
 from .core import e, f, loglog_slope, best_row, PERIDIGM_RATE
@@ -382,3 +383,58 @@ def section_i(res, outdir, cfg, files):
     L.append("Timings on this shared 2-core VM vary by up to 1.5x between identical runs; differences of a few "
              "per cent here are within that noise.")
     return L
+
+
+def section_j(res, outdir, cfg, files):
+    rows = res["taylor"]
+    with open(os.path.join(outdir, "j_taylor_bar.csv"), "w", newline="") as fh:
+        keys = ["variant", "points", "bonds", "steps", "kerf_s", "wall_s", "length_mm", "length_err", "diameter_mm",
+                "diameter_err", "released_points", "unstable", "rc"]
+        w = csv.DictWriter(fh, fieldnames=keys, extrasaction="ignore")
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: core.fmt_csv(r.get(k, "")) for k in keys})
+    files.append(("j_taylor_bar.csv", "Taylor bar per resolution: run time, final length and face diameter errors"))
+    L = ["## j. Correspondence: Taylor bar, large deformation, zero-energy modes", ""]
+    L.append("Taylor bar (input_decks/taylor_bar, Johnson Cook Correspondence, Wu Ren stabilization, "
+             "horizon 2.015 dx, serial); reference FEM: length 26.52-26.56 mm, face diameter 11.15-11.22 mm.")
+    L.append("")
+    L.append("| variant | points | steps | kerf run (s) | final length (mm) | error | face diameter (mm) | error | "
+             "released points |")
+    L.append("|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        if not r.get("ok"):
+            L.append("| %s | failed (exit %s) |" % (r["variant"], r.get("rc")))
+            continue
+        L.append("| %s | %d | %d | %s | %s | %+.1f%% | %s | %+.1f%% | %d |" % (
+            r["variant"], r["points"], r["steps"], f(r["kerf_s"], 1), f(r["length_mm"], 3), 100 * r["length_err"],
+            f(r["diameter_mm"], 3), 100 * r["diameter_err"], r["released_points"]))
+    good = [r for r in rows if r.get("ok")]
+    name = plots.pareto(outdir, "j_taylor_pareto.png", "Taylor bar: error against run time",
+                        [("final length", [(r["kerf_s"], r["length_err"]) for r in good]),
+                         ("face diameter", [(r["kerf_s"], r["diameter_err"]) for r in good])],
+                        xlabel="kerf run time (s)")
+    if name:
+        files.append((name, "Taylor bar error against run time"))
+        L += ["", "![Taylor bar Pareto](%s)" % name]
+    finest = good[-1] if good else None
+    if finest:
+        ok = abs(finest["length_err"]) <= 0.02 and abs(finest["diameter_err"]) <= 0.05
+        L += ["", "- Taylor bar, %s variant, length within 2%% and face diameter within 5%% of the reference: %s" % (
+            finest["variant"], core_pass(ok))]
+    deform_ok = bool(good) and all(r["released_points"] == 0 and not r["unstable"] for r in good)
+    L.append("- large deformation (the Taylor bar's face: plastic strain above 1): no inverted or released point, no "
+             "kinetic energy regained: %s" % core_pass(deform_ok))
+    z = res["zero_energy"]
+    L.append("- zero-energy modes (noisy free block: non-uniform deformation grows without stabilization, bounded "
+             "with Wu Ren and Nonuniform Elastic): %s" % core_pass(z["rc"] == 0))
+    L += ["", "```", z["text"], "```"]
+    c = res.get("cutting")
+    if c:
+        L += ["", "Orthogonal cutting (input_decks/orthogonal_cutting, coarse variant): exit %d, %.0f s" % (c["rc"], c["wall_s"]),
+              "", "```"] + [line for line in c["text"].splitlines() if re.search(r"F[cf]|force|chip|error|check", line, re.I)][-12:] + ["```"]
+    return L
+
+
+def core_pass(ok):
+    return "**PASS**" if ok else "**FAIL**"
