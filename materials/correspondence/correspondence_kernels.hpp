@@ -15,9 +15,46 @@
 
 namespace kerf::correspondence {
 
+// A point whose shape tensor could not be inverted (or whose F is inverted) carries no
+// correspondence force: its K^-1 is zero (a positive definite K^-1 has a positive diagonal).
+inline bool is_released(const double* k_inverse) { return !(k_inverse[0] > 0.0) && !(k_inverse[4] > 0.0) && !(k_inverse[8] > 0.0); }
+
+// F and Fdot of point i from a known K^-1 (copied into k_inverse), without bond damage or support.
+template <class Omega>
+void deformation_rates(int i, const int* offsets, const int* neighbors, const double* x, const double* y, const double* v,
+                       const double* volume, const double* horizon, const Omega& omega, const double* known_k_inverse,
+                       double* k_inverse, double* deformation_gradient, double* deformation_gradient_rate) {
+  double N[9] = {0}, Ndot[9] = {0};
+  for (int b = offsets[i]; b < offsets[i + 1]; ++b) {
+    const int j = neighbors[b];
+    const double xi[3] = {x[3 * j] - x[3 * i], x[3 * j + 1] - x[3 * i + 1], x[3 * j + 2] - x[3 * i + 2]};
+    const double w = omega(std::sqrt(xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2]), horizon[i]) * volume[j];
+    const double wxi[3] = {w * xi[0], w * xi[1], w * xi[2]};
+    const double Y[3] = {y[3 * j] - y[3 * i], y[3 * j + 1] - y[3 * i + 1], y[3 * j + 2] - y[3 * i + 2]};
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) N[3 * r + c] += Y[r] * wxi[c];
+    if (v) {
+      const double dv[3] = {v[3 * j] - v[3 * i], v[3 * j + 1] - v[3 * i + 1], v[3 * j + 2] - v[3 * i + 2]};
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) Ndot[3 * r + c] += dv[r] * wxi[c];
+    }
+  }
+  const double* Ki = known_k_inverse + 9 * i;
+  for (int k = 0; k < 9; ++k) k_inverse[9 * i + k] = Ki[k];
+  if (is_released(Ki)) {
+    mat3::identity(deformation_gradient + 9 * i);
+    if (v)
+      for (int k = 0; k < 9; ++k) deformation_gradient_rate[9 * i + k] = 0.0;
+    return;
+  }
+  mat3::mul(N, Ki, deformation_gradient + 9 * i);
+  if (v) mat3::mul(Ndot, Ki, deformation_gradient_rate + 9 * i);
+}
+
 // K^-1, F and (when `v` is given) Fdot for owned points [begin, end), in one pass over the bonds.
 // `support` (optional, per point): bonds longer than support[i] are left out of point i's sums
 // (the local gradient of points at essential boundaries and contact surfaces; infinity elsewhere).
+// `known_k_inverse` (optional): the points' K^-1 when it cannot have changed since it was computed.
 // Returns the number of points whose shape tensor is singular (fewer than three independent
 // surviving bonds): their K^-1 is set to zero, which marks them released (see is_released), and
 // their F and Fdot to the identity and zero.
@@ -25,9 +62,15 @@ template <class Omega>
 int kinematics(int begin, int end, const int* offsets, const int* neighbors, const double* x, const double* y,
                const double* v, const double* volume, const double* horizon, const float* bond_damage,
                const Omega& omega, double* k_inverse, double* deformation_gradient, double* deformation_gradient_rate,
-               const double* support = nullptr) {
+               const double* support = nullptr, const double* known_k_inverse = nullptr) {
   int singular = 0;
   for (int i = begin; i < end; ++i) {
+    if (known_k_inverse) {  // K^-1 cannot have changed (no damage, no local gradient): only F and Fdot
+      deformation_rates(i, offsets, neighbors, x, y, v, volume, horizon, omega, known_k_inverse, k_inverse,
+                        deformation_gradient, deformation_gradient_rate);
+      singular += is_released(k_inverse + 9 * i);
+      continue;
+    }
     double K[9] = {0}, N[9] = {0}, Ndot[9] = {0};
     for (int b = offsets[i]; b < offsets[i + 1]; ++b) {
       const int j = neighbors[b];
@@ -36,14 +79,18 @@ int kinematics(int begin, int end, const int* offsets, const int* neighbors, con
       if (support && zeta > support[i]) continue;  // a local-gradient point: only its nearest bonds
       const double Y[3] = {y[3 * j] - y[3 * i], y[3 * j + 1] - y[3 * i + 1], y[3 * j + 2] - y[3 * i + 2]};
       const double w = omega(zeta, horizon[i]) * (bond_damage ? 1.0 - bond_damage[b] : 1.0) * volume[j];
+      const double wxi[3] = {w * xi[0], w * xi[1], w * xi[2]};
+      K[0] += wxi[0] * xi[0], K[1] += wxi[0] * xi[1], K[2] += wxi[0] * xi[2];  // symmetric: the upper half
+      K[4] += wxi[1] * xi[1], K[5] += wxi[1] * xi[2], K[8] += wxi[2] * xi[2];
       for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) K[3 * r + c] += w * xi[r] * xi[c], N[3 * r + c] += w * Y[r] * xi[c];
+        for (int c = 0; c < 3; ++c) N[3 * r + c] += Y[r] * wxi[c];
       if (v) {
         const double dv[3] = {v[3 * j] - v[3 * i], v[3 * j + 1] - v[3 * i + 1], v[3 * j + 2] - v[3 * i + 2]};
         for (int r = 0; r < 3; ++r)
-          for (int c = 0; c < 3; ++c) Ndot[3 * r + c] += w * dv[r] * xi[c];
+          for (int c = 0; c < 3; ++c) Ndot[3 * r + c] += dv[r] * wxi[c];
       }
     }
+    K[3] = K[1], K[6] = K[2], K[7] = K[5];
     double* Ki = k_inverse + 9 * i;
     double* Fi = deformation_gradient + 9 * i;
     // A shape tensor this ill-conditioned (relative to its size) cannot be inverted meaningfully.
@@ -62,9 +109,6 @@ int kinematics(int begin, int end, const int* offsets, const int* neighbors, con
   return singular;
 }
 
-// A point whose shape tensor could not be inverted (or whose F is inverted) carries no
-// correspondence force: its K^-1 is zero (a positive definite K^-1 has a positive diagonal).
-inline bool is_released(const double* k_inverse) { return !(k_inverse[0] > 0.0) && !(k_inverse[4] > 0.0) && !(k_inverse[8] > 0.0); }
 
 // One point's incremental polar decomposition F = V R and unrotated rate of deformation
 // d = R^T D R over a step dt (Flanagan & Taylor 1987, eqs. 10-13, 36, 44; Peridigm's algorithm):
@@ -145,56 +189,97 @@ struct Stabilization {
 // Adds the force densities of T_ij = omega (1 - d) A_i xi (A_i = P_i K_i^-1, 9 per point) and of
 // the stabilization: +T V_j on i and -T V_i on j (owned and ghost j: the caller sums ghosts into
 // their owners). The stabilization's share is also added to `stabilization_force` (Peridigm's
-// Hourglass_Force_Density). Released points (K^-1 = 0) contribute nothing; `support` as in
-// kinematics.
-template <class Omega>
+// Hourglass_Force_Density) when that is given. Released points (K^-1 = 0) contribute nothing;
+// `support` as in kinematics.
+namespace detail {
+template <Stabilization::Kind kind, class Omega>
 void add_force(int begin, int end, const int* offsets, const int* neighbors, const double* x, const double* y,
                const double* volume, const double* horizon, const float* bond_damage, const Omega& omega,
                const double* pk1_k_inverse, const double* k_inverse, const double* deformation_gradient,
-               const Stabilization& stab, double* force, double* stabilization_force, const double* support = nullptr) {
+               const Stabilization& stab, double* force, double* stabilization_force, const double* support) {
   using Kind = Stabilization::Kind;
   for (int i = begin; i < end; ++i) {
     if (is_released(k_inverse + 9 * i)) continue;
     const double* A = pk1_k_inverse + 9 * i;
     const double* F = deformation_gradient + 9 * i;
     const double d2 = horizon[i] * horizon[i];
-    const double hourglass = stab.kind == Kind::Hourglass ? stab.hourglass_constant / (d2 * d2) : 0.0;
-    const double G = stab.kind == Kind::NonUniform ? stab.stiffness[i] : 0.0;
+    const double hourglass = kind == Kind::Hourglass ? stab.hourglass_constant / (d2 * d2) : 0.0;
+    const double G = kind == Kind::NonUniform ? stab.stiffness[i] : 0.0;
+    // The non-uniform force state folds into one matrix: A xi + G (Y - F xi) = (A - G F) xi + G Y.
+    double B[9];
+    for (int k = 0; k < 9; ++k) B[k] = kind == Kind::NonUniform ? A[k] - G * F[k] : A[k];
+    const double Vi = volume[i];
     for (int b = offsets[i]; b < offsets[i + 1]; ++b) {
       const int j = neighbors[b];
       const double xi[3] = {x[3 * j] - x[3 * i], x[3 * j + 1] - x[3 * i + 1], x[3 * j + 2] - x[3 * i + 2]};
       const double zeta = std::sqrt(xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2]);
       if (support && zeta > support[i]) continue;  // the same bonds as the point's F
-      const double w = omega(zeta, horizon[i]) * (bond_damage ? 1.0 - bond_damage[b] : 1.0);
+      const double intact = bond_damage ? 1.0 - bond_damage[b] : 1.0;
+      const double w = omega(zeta, horizon[i]) * intact;
       if (w == 0.0) continue;
+      const double Vj = volume[j];
       double t[3];
-      mat3::apply(A, xi, t);
-      for (int r = 0; r < 3; ++r) {
-        force[3 * i + r] += w * t[r] * volume[j];
-        force[3 * j + r] -= w * t[r] * volume[i];
+      mat3::apply(B, xi, t);
+      if (kind == Kind::NonUniform) {
+        const double Y[3] = {y[3 * j] - y[3 * i], y[3 * j + 1] - y[3 * i + 1], y[3 * j + 2] - y[3 * i + 2]};
+        for (int r = 0; r < 3; ++r) t[r] += G * Y[r];
+        if (stabilization_force) {
+          double Fxi[3];
+          mat3::apply(F, xi, Fxi);
+          for (int r = 0; r < 3; ++r) {
+            const double s = w * G * (Y[r] - Fxi[r]);
+            stabilization_force[3 * i + r] += s * Vj;
+            stabilization_force[3 * j + r] -= s * Vi;
+          }
+        }
       }
-      if (stab.kind == Kind::None) continue;
-      const double Y[3] = {y[3 * j] - y[3 * i], y[3 * j + 1] - y[3 * i + 1], y[3 * j + 2] - y[3 * i + 2]};
-      double Fxi[3];
-      mat3::apply(F, xi, Fxi);
-      double s[3];
-      if (stab.kind == Kind::Hourglass) {
+      for (int r = 0; r < 3; ++r) {
+        force[3 * i + r] += w * t[r] * Vj;
+        force[3 * j + r] -= w * t[r] * Vi;
+      }
+      if (kind == Kind::Hourglass) {
         // Peridigm applies the bond damage factor but not the influence function here.
+        const double Y[3] = {y[3 * j] - y[3 * i], y[3 * j + 1] - y[3 * i + 1], y[3 * j + 2] - y[3 * i + 2]};
         const double len = std::sqrt(Y[0] * Y[0] + Y[1] * Y[1] + Y[2] * Y[2]);
         if (len == 0.0 || zeta == 0.0) continue;
+        double Fxi[3];
+        mat3::apply(F, xi, Fxi);
         const double dot = (Fxi[0] - Y[0]) * Y[0] + (Fxi[1] - Y[1]) * Y[1] + (Fxi[2] - Y[2]) * Y[2];
-        const double h = -(bond_damage ? 1.0 - bond_damage[b] : 1.0) * hourglass * (dot / zeta) / len;
-        for (int r = 0; r < 3; ++r) s[r] = h * Y[r];
-      } else {
-        for (int r = 0; r < 3; ++r) s[r] = w * G * (Y[r] - Fxi[r]);
-      }
-      for (int r = 0; r < 3; ++r) {
-        force[3 * i + r] += s[r] * volume[j];
-        force[3 * j + r] -= s[r] * volume[i];
-        stabilization_force[3 * i + r] += s[r] * volume[j];
-        stabilization_force[3 * j + r] -= s[r] * volume[i];
+        const double h = -intact * hourglass * (dot / zeta) / len;
+        for (int r = 0; r < 3; ++r) {
+          const double s = h * Y[r];
+          force[3 * i + r] += s * Vj;
+          force[3 * j + r] -= s * Vi;
+          if (stabilization_force) {
+            stabilization_force[3 * i + r] += s * Vj;
+            stabilization_force[3 * j + r] -= s * Vi;
+          }
+        }
       }
     }
+  }
+}
+}  // namespace detail
+
+template <class Omega>
+void add_force(int begin, int end, const int* offsets, const int* neighbors, const double* x, const double* y,
+               const double* volume, const double* horizon, const float* bond_damage, const Omega& omega,
+               const double* pk1_k_inverse, const double* k_inverse, const double* deformation_gradient,
+               const Stabilization& stab, double* force, double* stabilization_force, const double* support = nullptr) {
+  using Kind = Stabilization::Kind;
+  switch (stab.kind) {
+    case Kind::None:
+      return detail::add_force<Kind::None>(begin, end, offsets, neighbors, x, y, volume, horizon, bond_damage, omega,
+                                           pk1_k_inverse, k_inverse, deformation_gradient, stab, force, stabilization_force,
+                                           support);
+    case Kind::Hourglass:
+      return detail::add_force<Kind::Hourglass>(begin, end, offsets, neighbors, x, y, volume, horizon, bond_damage, omega,
+                                                pk1_k_inverse, k_inverse, deformation_gradient, stab, force,
+                                                stabilization_force, support);
+    case Kind::NonUniform:
+      return detail::add_force<Kind::NonUniform>(begin, end, offsets, neighbors, x, y, volume, horizon, bond_damage, omega,
+                                                 pk1_k_inverse, k_inverse, deformation_gradient, stab, force,
+                                                 stabilization_force, support);
   }
 }
 

@@ -102,7 +102,6 @@ void CorrespondenceMaterial::declare_fields(FieldStore& f) const {
   f.declare({cf::rate_of_deformation, 9});
   f.declare({cf::unrotated_stress, 9, false, false, true});
   f.declare({cf::cauchy_stress, 9});
-  f.declare({cf::hourglass_force, 3, false, /*sum_ghosts=*/true});
   if (local_gradient_) f.declare({field::essential_boundary, 1});
   declare_model_fields(f);
 }
@@ -123,6 +122,10 @@ void CorrespondenceMaterial::initialize(const BlockContext& b) {
                                f.get(field::current_position), nullptr, f.get(field::volume), f.get(field::horizon),
                                damage, omega, f.get(cf::shape_tensor_inverse), f.get(cf::deformation_gradient), nullptr);
   });
+  initial_k_inverse_.resize(std::max(initial_k_inverse_.size(), 9 * n), 0.0);
+  const double* k_inverse = f.get(cf::shape_tensor_inverse);
+  std::copy(k_inverse + 9 * static_cast<size_t>(b.begin), k_inverse + 9 * static_cast<size_t>(b.end),
+            initial_k_inverse_.begin() + 9 * static_cast<size_t>(b.begin));
 }
 
 void CorrespondenceMaterial::compute_force(const BlockContext& b) {
@@ -133,10 +136,12 @@ void CorrespondenceMaterial::compute_force(const BlockContext& b) {
   // Fdot shares the rotated-stress array, which is only filled after the rotation update.
   double* F_dot = f.get(cf::cauchy_stress);
   const double* support = update_support(b);
+  // Without bond damage or local gradient the shape tensor keeps its initial value.
+  const double* known = damage || support ? nullptr : initial_k_inverse_.data();
   with_influence_function(b, [&](const auto& omega) {
     correspondence::kinematics(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates),
                                f.get(field::current_position), f.get(field::velocity), f.get(field::volume),
-                               f.get(field::horizon), damage, omega, k_inverse, F, F_dot, support);
+                               f.get(field::horizon), damage, omega, k_inverse, F, F_dot, support, known);
   });
 
   const double dt = b.dt;
@@ -211,7 +216,7 @@ void CorrespondenceMaterial::compute_force(const BlockContext& b) {
     correspondence::add_force(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates),
                               f.get(field::current_position), f.get(field::volume), f.get(field::horizon), damage, omega,
                               pk1_k_inverse_.data(), k_inverse, F, stab, f.get(field::force_density),
-                              f.get(cf::hourglass_force), support);
+                              f.has(cf::hourglass_force) ? f.get(cf::hourglass_force) : nullptr, support);
     if (f.has(cf::nonuniform))
       correspondence::nonuniform_measure(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates),
                                          f.get(field::current_position), f.get(field::volume), f.get(field::horizon),

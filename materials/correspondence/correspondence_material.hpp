@@ -23,7 +23,7 @@ inline const std::string rotation = "Rotation_Tensor";          // two-state
 inline const std::string rate_of_deformation = "Unrotated_Rate_Of_Deformation";
 inline const std::string unrotated_stress = "Unrotated_Cauchy_Stress";  // two-state
 inline const std::string cauchy_stress = "Cauchy_Stress";
-inline const std::string hourglass_force = "Hourglass_Force_Density";  // 3 per point
+inline const std::string hourglass_force = "Hourglass_Force_Density";  // 3 per point, on request
 inline const std::string von_mises = "Von_Mises_Stress";
 inline const std::string eqps = "Equivalent_Plastic_Strain";  // two-state
 inline const std::string nonuniform = "Nonuniform_Deformation";  // on request
@@ -38,7 +38,9 @@ class CorrespondenceMaterial : public Material {
   CorrespondenceMaterial(const Teuchos::ParameterList& p, const std::string& path);
 
   void declare_fields(FieldStore& f) const override;
-  std::vector<FieldSpec> optional_outputs() const override { return {{correspondence_field::nonuniform, 1}}; }
+  std::vector<FieldSpec> optional_outputs() const override {
+    return {{correspondence_field::nonuniform, 1}, {correspondence_field::hourglass_force, 3, false, /*sum_ghosts=*/true}};
+  }
   void initialize(const BlockContext& b) override;
   void compute_force(const BlockContext& b) override;
 
@@ -68,6 +70,7 @@ class CorrespondenceMaterial : public Material {
   const double* update_support(const BlockContext& b);
 
   std::vector<double> pk1_k_inverse_, stiffness_, support_;  // per local point: P K^-1 (9), G_i, support
+  std::vector<double> initial_k_inverse_;  // K^-1 at initialization (9 per point), reused while bonds are intact
   bool local_gradient_ = false;
   double local_radius_ = 1.5;
   std::vector<char> near_boundary_;

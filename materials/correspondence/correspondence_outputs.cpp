@@ -43,7 +43,13 @@ KERF_REGISTER_OUTPUT(copy_of(cf::rotation, Kind::Element, 9, "rotation tensor R 
 KERF_REGISTER_OUTPUT(copy_of(cf::rate_of_deformation, Kind::Element, 9, "unrotated rate of deformation R^T D R (1/s)"))
 KERF_REGISTER_OUTPUT(copy_of(cf::cauchy_stress, Kind::Element, 9, "Cauchy stress (Pa)"))
 KERF_REGISTER_OUTPUT(copy_of(cf::unrotated_stress, Kind::Element, 9, "unrotated (corotational) Cauchy stress R^T sigma R (Pa)"))
-KERF_REGISTER_OUTPUT(copy_of(cf::hourglass_force, Kind::Nodal, 3, "force density of the correspondence stabilization (hourglass or Wu Ren), included in Force (N/m^3)"))
+KERF_REGISTER_OUTPUT([] {
+  OutputVariable v = copy_of(cf::hourglass_force, Kind::Nodal, 3,
+                             "force density of the correspondence stabilization (hourglass or Wu Ren), included in Force (N/m^3)");
+  v.requires_fields.clear();  // accumulated by the correspondence materials only when requested
+  v.declares = {{cf::hourglass_force, 3, false, /*sum_ghosts=*/true}};
+  return v;
+}())
 KERF_REGISTER_OUTPUT(copy_of(cf::von_mises, Kind::Element, 1, "von Mises stress of the plastic correspondence models (Pa)"))
 KERF_REGISTER_OUTPUT(copy_of(cf::eqps, Kind::Element, 1, "equivalent plastic strain"))
 KERF_REGISTER_OUTPUT(declared(cf::nonuniform, "size of the non-uniform deformation around the point, sum omega |Y - F xi|^2 V / sum omega |xi|^2 V (a squared strain; zero for affine deformations, grown by zero-energy modes)"))
