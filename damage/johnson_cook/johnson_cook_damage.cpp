@@ -100,17 +100,7 @@ class JohnsonCookDamage : public DamageModel {
 
 KERF_REGISTER(DamageModel, "Johnson Cook", JohnsonCookDamage)
 
-KERF_REGISTER_OUTPUT([] {
-  OutputVariable v;
-  v.name = kDuctileDamage;
-  v.kind = OutputVariable::Kind::Element;
-  v.doc = "Johnson-Cook ductile damage D of the point (1: failed, its bonds broken)";
-  v.requires_fields = {kDuctileDamage};
-  v.compute = [](const OutputContext& c, double* out) {
-    const double* D = c.fields->get(kDuctileDamage);
-    std::copy(D, D + c.dec->num_owned, out);
-  };
-  return v;
-}())
+KERF_REGISTER_OUTPUT(field_output(kDuctileDamage, OutputVariable::Kind::Element, 1,
+                                  "Johnson-Cook ductile damage D of the point (1: failed, its bonds broken)"))
 
 }  // namespace kerf

@@ -19,38 +19,6 @@ namespace kerf::correspondence {
 // correspondence force: its K^-1 is zero (a positive definite K^-1 has a positive diagonal).
 inline bool is_released(const double* k_inverse) { return !(k_inverse[0] > 0.0) && !(k_inverse[4] > 0.0) && !(k_inverse[8] > 0.0); }
 
-// F and Fdot of point i from a known K^-1 (copied into k_inverse), without bond damage or support.
-template <class Omega>
-void deformation_rates(int i, const int* offsets, const int* neighbors, const double* x, const double* y, const double* v,
-                       const double* volume, const double* horizon, const Omega& omega, const double* known_k_inverse,
-                       double* k_inverse, double* deformation_gradient, double* deformation_gradient_rate) {
-  double N[9] = {0}, Ndot[9] = {0};
-  for (int b = offsets[i]; b < offsets[i + 1]; ++b) {
-    const int j = neighbors[b];
-    const double xi[3] = {x[3 * j] - x[3 * i], x[3 * j + 1] - x[3 * i + 1], x[3 * j + 2] - x[3 * i + 2]};
-    const double w = omega(std::sqrt(xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2]), horizon[i]) * volume[j];
-    const double wxi[3] = {w * xi[0], w * xi[1], w * xi[2]};
-    const double Y[3] = {y[3 * j] - y[3 * i], y[3 * j + 1] - y[3 * i + 1], y[3 * j + 2] - y[3 * i + 2]};
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) N[3 * r + c] += Y[r] * wxi[c];
-    if (v) {
-      const double dv[3] = {v[3 * j] - v[3 * i], v[3 * j + 1] - v[3 * i + 1], v[3 * j + 2] - v[3 * i + 2]};
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) Ndot[3 * r + c] += dv[r] * wxi[c];
-    }
-  }
-  const double* Ki = known_k_inverse + 9 * i;
-  for (int k = 0; k < 9; ++k) k_inverse[9 * i + k] = Ki[k];
-  if (is_released(Ki)) {
-    mat3::identity(deformation_gradient + 9 * i);
-    if (v)
-      for (int k = 0; k < 9; ++k) deformation_gradient_rate[9 * i + k] = 0.0;
-    return;
-  }
-  mat3::mul(N, Ki, deformation_gradient + 9 * i);
-  if (v) mat3::mul(Ndot, Ki, deformation_gradient_rate + 9 * i);
-}
-
 // K^-1, F and (when `v` is given) Fdot for owned points [begin, end), in one pass over the bonds.
 // `support` (optional, per point): bonds longer than support[i] are left out of point i's sums
 // (the local gradient of points at essential boundaries and contact surfaces; infinity elsewhere).
@@ -65,12 +33,8 @@ int kinematics(int begin, int end, const int* offsets, const int* neighbors, con
                const double* support = nullptr, const double* known_k_inverse = nullptr) {
   int singular = 0;
   for (int i = begin; i < end; ++i) {
-    if (known_k_inverse) {  // K^-1 cannot have changed (no damage, no local gradient): only F and Fdot
-      deformation_rates(i, offsets, neighbors, x, y, v, volume, horizon, omega, known_k_inverse, k_inverse,
-                        deformation_gradient, deformation_gradient_rate);
-      singular += is_released(k_inverse + 9 * i);
-      continue;
-    }
+    // With K^-1 known (no damage, no local gradient: it cannot have changed), only F and Fdot.
+    const bool known = known_k_inverse != nullptr;
     double K[9] = {0}, N[9] = {0}, Ndot[9] = {0};
     for (int b = offsets[i]; b < offsets[i + 1]; ++b) {
       const int j = neighbors[b];
@@ -80,8 +44,10 @@ int kinematics(int begin, int end, const int* offsets, const int* neighbors, con
       const double Y[3] = {y[3 * j] - y[3 * i], y[3 * j + 1] - y[3 * i + 1], y[3 * j + 2] - y[3 * i + 2]};
       const double w = omega(zeta, horizon[i]) * (bond_damage ? 1.0 - bond_damage[b] : 1.0) * volume[j];
       const double wxi[3] = {w * xi[0], w * xi[1], w * xi[2]};
-      K[0] += wxi[0] * xi[0], K[1] += wxi[0] * xi[1], K[2] += wxi[0] * xi[2];  // symmetric: the upper half
-      K[4] += wxi[1] * xi[1], K[5] += wxi[1] * xi[2], K[8] += wxi[2] * xi[2];
+      if (!known) {
+        K[0] += wxi[0] * xi[0], K[1] += wxi[0] * xi[1], K[2] += wxi[0] * xi[2];  // symmetric: the upper half
+        K[4] += wxi[1] * xi[1], K[5] += wxi[1] * xi[2], K[8] += wxi[2] * xi[2];
+      }
       for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) N[3 * r + c] += Y[r] * wxi[c];
       if (v) {
@@ -90,12 +56,19 @@ int kinematics(int begin, int end, const int* offsets, const int* neighbors, con
           for (int c = 0; c < 3; ++c) Ndot[3 * r + c] += dv[r] * wxi[c];
       }
     }
-    K[3] = K[1], K[6] = K[2], K[7] = K[5];
     double* Ki = k_inverse + 9 * i;
     double* Fi = deformation_gradient + 9 * i;
-    // A shape tensor this ill-conditioned (relative to its size) cannot be inverted meaningfully.
-    const double trace = mat3::trace(K);
-    if (!(trace > 0) || !(mat3::invert(K, Ki) > 1e-12 * trace * trace * trace)) {
+    bool invertible;
+    if (known) {
+      for (int k = 0; k < 9; ++k) Ki[k] = known_k_inverse[9 * i + k];
+      invertible = !is_released(Ki);
+    } else {
+      K[3] = K[1], K[6] = K[2], K[7] = K[5];
+      // A shape tensor this ill-conditioned (relative to its size) cannot be inverted meaningfully.
+      const double trace = mat3::trace(K);
+      invertible = trace > 0 && mat3::invert(K, Ki) > 1e-12 * trace * trace * trace;
+    }
+    if (!invertible) {
       for (int k = 0; k < 9; ++k) Ki[k] = 0.0;
       mat3::identity(Fi);
       if (v)

@@ -102,17 +102,7 @@ class JohnsonCookCorrespondence : public PlasticCorrespondence {
 KERF_REGISTER(Material, "Johnson Cook Correspondence", JohnsonCookCorrespondence)
 
 // Temperature is written by the models that carry it (Johnson Cook Correspondence).
-KERF_REGISTER_OUTPUT([] {
-  OutputVariable v;
-  v.name = kTemperature;
-  v.kind = OutputVariable::Kind::Element;
-  v.doc = "temperature of the point (adiabatic heating by plastic work), in the deck's temperature unit";
-  v.requires_fields = {kTemperature};
-  v.compute = [](const OutputContext& c, double* out) {
-    const double* T = c.fields->get(kTemperature);
-    std::copy(T, T + c.dec->num_owned, out);
-  };
-  return v;
-}())
+KERF_REGISTER_OUTPUT(field_output(kTemperature, OutputVariable::Kind::Element, 1,
+                                  "temperature of the point (adiabatic heating by plastic work), in the deck's temperature unit"))
 
 }  // namespace kerf

@@ -28,20 +28,6 @@ OutputVariable component_of(const std::string& name, const std::string& field, i
   return v;
 }
 
-OutputVariable copy_of(const std::string& name, const std::string& doc, bool declared_by_output) {
-  OutputVariable v;
-  v.name = name;
-  v.kind = Kind::Element;
-  v.doc = doc;
-  if (declared_by_output) v.declares = {{name, 1}};
-  else v.requires_fields = {name};
-  v.compute = [name](const OutputContext& c, double* out) {
-    const double* f = c.fields->get(name);
-    std::copy(f, f + c.dec->num_owned, out);
-  };
-  return v;
-}
-
 bool register_multipliers() {
   const char* mode[pals::kMultipliers] = {"xx", "yy", "zz", "xy", "xz", "yz"};
   for (int k = 0; k < pals::kMultipliers; ++k) {
@@ -59,10 +45,10 @@ bool register_multipliers() {
 
 }  // namespace
 
-KERF_REGISTER_OUTPUT(copy_of(pals_field::dilatation_normalization, "PALS dilatation influence normalization (1, as Peridigm)", false))
-KERF_REGISTER_OUTPUT(copy_of(pals_field::deviatoric_normalization, "PALS deviatoric influence normalization (1, as Peridigm)", false))
-KERF_REGISTER_OUTPUT(copy_of(pals_field::pressure, "PALS pressure p = (K + 2G m/9) theta - (2G/3) sum sigma |xi| e V of the force state (Peridigm's Pals_Pressure)", false))
-KERF_REGISTER_OUTPUT(copy_of(pals_field::energy_density, "elastic energy density W of the point (J/m^3)", true))
+KERF_REGISTER_OUTPUT(field_output(pals_field::dilatation_normalization, OutputVariable::Kind::Element, 1, "PALS dilatation influence normalization (1, as Peridigm)"))
+KERF_REGISTER_OUTPUT(field_output(pals_field::deviatoric_normalization, OutputVariable::Kind::Element, 1, "PALS deviatoric influence normalization (1, as Peridigm)"))
+KERF_REGISTER_OUTPUT(field_output(pals_field::pressure, OutputVariable::Kind::Element, 1, "PALS pressure p = (K + 2G m/9) theta - (2G/3) sum sigma |xi| e V of the force state (Peridigm's Pals_Pressure)"))
+KERF_REGISTER_OUTPUT(field_output(pals_field::energy_density, OutputVariable::Kind::Element, 1, "elastic energy density W of the point (J/m^3)", true))
 
 namespace {
 const bool kMultipliersRegistered = register_multipliers();

@@ -6,19 +6,14 @@
 
 namespace kerf {
 
-namespace {
-
-using Kind = OutputVariable::Kind;
-
-// A variable that is just a stored field copied out.
-OutputVariable field_copy(const std::string& name, Kind kind, int components, const std::string& doc,
-                          bool declare_it = false) {
+OutputVariable field_output(const std::string& name, OutputVariable::Kind kind, int components, const std::string& doc,
+                            bool declared_by_output) {
   OutputVariable v;
   v.name = name;
   v.kind = kind;
   v.components = components;
   v.doc = doc;
-  if (declare_it) v.declares = {{name, components}};
+  if (declared_by_output) v.declares = {{name, components}};
   else v.requires_fields = {name};
   v.compute = [name, components](const OutputContext& c, double* out) {
     const double* f = c.fields->get(name);
@@ -26,6 +21,10 @@ OutputVariable field_copy(const std::string& name, Kind kind, int components, co
   };
   return v;
 }
+
+namespace {
+
+using Kind = OutputVariable::Kind;
 
 OutputVariable force() {
   OutputVariable v;
@@ -181,18 +180,18 @@ OutputVariable nonlinear_solver_iterations() {
 
 }  // namespace
 
-KERF_REGISTER_OUTPUT(field_copy("Displacement", Kind::Nodal, 3, "displacement u (m)"))
-KERF_REGISTER_OUTPUT(field_copy("Velocity", Kind::Nodal, 3, "velocity (m/s)"))
+KERF_REGISTER_OUTPUT(field_output("Displacement", Kind::Nodal, 3, "displacement u (m)"))
+KERF_REGISTER_OUTPUT(field_output("Velocity", Kind::Nodal, 3, "velocity (m/s)"))
 KERF_REGISTER_OUTPUT(acceleration())
-KERF_REGISTER_OUTPUT(field_copy("Force_Density", Kind::Nodal, 3, "internal force per unit volume (N/m^3)"))
-KERF_REGISTER_OUTPUT(field_copy("Contact_Force_Density", Kind::Nodal, 3, "contact force per unit volume (N/m^3)"))
+KERF_REGISTER_OUTPUT(field_output("Force_Density", Kind::Nodal, 3, "internal force per unit volume (N/m^3)"))
+KERF_REGISTER_OUTPUT(field_output("Contact_Force_Density", Kind::Nodal, 3, "contact force per unit volume (N/m^3)"))
 KERF_REGISTER_OUTPUT(force())
-KERF_REGISTER_OUTPUT(field_copy("Volume", Kind::Element, 1, "point volume (m^3)"))
+KERF_REGISTER_OUTPUT(field_output("Volume", Kind::Element, 1, "point volume (m^3)"))
 KERF_REGISTER_OUTPUT(radius())
-KERF_REGISTER_OUTPUT(field_copy("Horizon", Kind::Element, 1, "point horizon (m)"))
-KERF_REGISTER_OUTPUT(field_copy("Dilatation", Kind::Element, 1, "dilatation theta (LPS)"))
-KERF_REGISTER_OUTPUT(field_copy("Weighted_Volume", Kind::Element, 1, "weighted volume m (LPS)"))
-KERF_REGISTER_OUTPUT(field_copy("Stored_Elastic_Energy", Kind::Element, 1, "elastic energy of the point: density times volume (J)", true))
+KERF_REGISTER_OUTPUT(field_output("Horizon", Kind::Element, 1, "point horizon (m)"))
+KERF_REGISTER_OUTPUT(field_output("Dilatation", Kind::Element, 1, "dilatation theta (LPS)"))
+KERF_REGISTER_OUTPUT(field_output("Weighted_Volume", Kind::Element, 1, "weighted volume m (LPS)"))
+KERF_REGISTER_OUTPUT(field_output("Stored_Elastic_Energy", Kind::Element, 1, "elastic energy of the point: density times volume (J)", true))
 KERF_REGISTER_OUTPUT(element_id())
 KERF_REGISTER_OUTPUT(proc_num())
 KERF_REGISTER_OUTPUT(number_of_neighbors())

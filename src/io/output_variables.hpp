@@ -39,6 +39,12 @@ struct OutputVariable {
   Reduce reduce = Reduce::Sum;
 };
 
+// A variable that is a stored field copied out: `components` values per owned point. The field
+// must exist (made by some model) unless `declared_by_output`, in which case asking for the
+// variable declares it (the models that offer it compute it only then).
+OutputVariable field_output(const std::string& name, OutputVariable::Kind kind, int components, const std::string& doc,
+                            bool declared_by_output = false);
+
 class OutputCatalogue {
  public:
   static OutputCatalogue& instance() {
