@@ -1,5 +1,5 @@
 #pragma once
-// Small pieces the implicit solvers (QuasiStatic, Implicit) share.
+// Small pieces the implicit solvers (QuasiStatic, NOXQuasiStatic, Implicit) share.
 #include "core/interrupt.hpp"
 #include "solvers/solver.hpp"
 
@@ -17,6 +17,15 @@ inline std::string fmt6(double v) {
   os.precision(6);
   os << v;
   return os.str();
+}
+
+// The gist of a Trilinos exception: its last non-empty line (the first is a source location).
+inline std::string gist(const std::string& text) {
+  std::istringstream is(text);
+  std::string line, last;
+  while (std::getline(is, line))
+    if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
+  return last.substr(0, 200);
 }
 
 // The internal force at the current positions, timed into the run's force seconds.

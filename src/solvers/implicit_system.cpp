@@ -2,6 +2,7 @@
 
 #include "core/errors.hpp"
 #include "core/mat3.hpp"
+#include "solvers/implicit_support.hpp"
 
 #include <BelosLinearProblem.hpp>
 #include <BelosSolverFactory_Tpetra.hpp>
@@ -212,20 +213,10 @@ class BlockJacobi : public OP {
   const ImplicitSystem::Impl& m_;
 };
 
-// The gist of a Trilinos exception: its last non-empty line (the first is a source location).
-std::string gist(const std::string& text) {
-  std::istringstream is(text);
-  std::string line, last;
-  while (std::getline(is, line))
-    if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
-  return last.substr(0, 200);
-}
-
-
 }  // namespace
 
-LinearSolveResult solve_with(ImplicitSystem::Impl& m, const std::string& preconditioner, const Teuchos::RCP<MV>& b,
-                             const Teuchos::RCP<MV>& sol) {
+LinearSolveResult solve_with(ImplicitSystem::Impl& m, const std::string& preconditioner, double tolerance,
+                             const Teuchos::RCP<MV>& b, const Teuchos::RCP<MV>& sol) {
   Teuchos::RCP<const OP> op = m.options.matrix_free ? Teuchos::RCP<const OP>(Teuchos::rcp(new TangentOperator(m)))
                                                     : Teuchos::RCP<const OP>(m.matrix);
   auto problem = Teuchos::rcp(new Belos::LinearProblem<double, MV, OP>(op, sol, b));
@@ -260,7 +251,7 @@ LinearSolveResult solve_with(ImplicitSystem::Impl& m, const std::string& precond
   const long long rows = static_cast<long long>(m.map->getGlobalNumElements());
   params->set("Maximum Iterations", m.options.max_iterations > 0 ? m.options.max_iterations
                                                                   : static_cast<int>(std::min<long long>(rows, 1 << 30)));
-  params->set("Convergence Tolerance", m.options.tolerance);
+  params->set("Convergence Tolerance", tolerance);
   if (m.options.method == "GMRES") params->set("Num Blocks", static_cast<int>(std::min<long long>(rows, 300)));
   Belos::SolverFactory<double, MV, OP> factory;
   auto solver = factory.create(m.options.method, params);
@@ -394,8 +385,9 @@ void ImplicitSystem::assemble(Scene& s, const char* prescribed, const double* di
   m.matrix->fillComplete(m.map, m.map);
 }
 
-LinearSolveResult ImplicitSystem::solve(const double* rhs, double* x) {
+LinearSolveResult ImplicitSystem::solve(const double* rhs, double* x, double tolerance) {
   Impl& m = *impl_;
+  if (!(tolerance > 0.0)) tolerance = m.options.tolerance;
   const size_t n = 3 * static_cast<size_t>(m.num_owned);
   auto b = Teuchos::rcp(new MV(m.map, 1));
   auto sol = Teuchos::rcp(new MV(m.map, 1));
@@ -417,7 +409,7 @@ LinearSolveResult ImplicitSystem::solve(const double* rhs, double* x) {
     sol->putScalar(0.0);
     try {
       const int before = result.iterations;
-      result = solve_with(m, p, b, sol);
+      result = solve_with(m, p, tolerance, b, sol);
       result.iterations += before;
     } catch (const std::exception& e) {
       result.converged = false;
@@ -435,6 +427,7 @@ LinearSolveResult ImplicitSystem::solve(const double* rhs, double* x) {
   return result;
 }
 
+bool ImplicitSystem::finite_difference() const { return impl_->options.finite_difference; }
 long long ImplicitSystem::global_rows() const { return static_cast<long long>(impl_->map->getGlobalNumElements()); }
 long long ImplicitSystem::global_nonzeros() const {
   return impl_->matrix.is_null() ? 0 : static_cast<long long>(impl_->matrix->getGlobalNumEntries());
@@ -452,6 +445,13 @@ void ImplicitSystem::apply(const double* x, double* y) const {
   else m.matrix->apply(xv, yv);
   auto d = yv.getData(0);
   for (size_t k = 0; k < n; ++k) y[k] = d[k];
+}
+
+bool ImplicitSystem::precondition(const double* x, double* y) const {
+  const Impl& m = *impl_;
+  if (!m.options.matrix_free) return false;
+  for (int i = 0; i < m.num_owned; ++i) mat3::apply(m.block_inverse.data() + 9 * i, x + 3 * i, y + 3 * i);
+  return true;
 }
 
 }  // namespace kerf

@@ -42,13 +42,20 @@ class ImplicitSystem {
   // point. `diagonal` (optional, 3 per owned point): added to the free DOFs' diagonal (the mass
   // term of implicit dynamics).
   void assemble(Scene& scene, const char* prescribed, const double* diagonal = nullptr);
-  // Solves K x = rhs (owned DOFs, field layout); x starts from zero.
-  LinearSolveResult solve(const double* rhs, double* x);
+  // Solves K x = rhs (owned DOFs, field layout) to the relative residual `tolerance` (0: the
+  // options' tolerance); x starts from zero.
+  LinearSolveResult solve(const double* rhs, double* x, double tolerance = 0.0);
 
+  // True when K's products are finite differences of the force: they move the scene's positions
+  // and forces (asked for, or because a material has no analytic tangent).
+  bool finite_difference() const;
   long long global_rows() const;
   long long global_nonzeros() const;
-  // y = K x (owned DOFs): for tests.
+  // y = K x (owned DOFs).
   void apply(const double* x, double* y) const;
+  // y = the inverse of K's 3 x 3 diagonal blocks applied to x (the matrix-free forms'
+  // preconditioner, formed by every assemble()); false for the assembled form, which has none.
+  bool precondition(const double* x, double* y) const;
 
   struct Impl;  // in implicit_system.cpp
 
