@@ -226,7 +226,7 @@ TEST(QuasiStatic, BadListsAreDeckErrors) {
        "Solver/QuasiStatic/Kerf Preconditioner: RILUK needs the assembled tangent"},
       {"<Parameter name=\"Maximum total load step reductions\" type=\"int\" value=\"2\"/>",
        "<Parameter name=\"Maximum total load step reductions\" type=\"int\" value=\"2\"/><Parameter name=\"Adaptive output frequency\" type=\"bool\" value=\"true\"/>",
-       "not supported: Solver/QuasiStatic/Adaptive Load-Stepping/Adaptive output frequency = true"},
+       "Solver/QuasiStatic/Adaptive Load-Stepping/Adaptive output frequency: true needs a 'Switch to Verlet' list with an 'Output Frequency'"},
   };
   for (const auto& c : cases) {
     TempDir dir;

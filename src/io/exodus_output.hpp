@@ -44,6 +44,9 @@ class ExodusOutput {
 
   const std::string& file() const { return file_; }
   int frequency() const { return frequency_; }
+  // Peridigm's "Adaptive output frequency": a quasi-static list that switched to Verlet writes at
+  // the Switch to Verlet list's own Output Frequency from then on.
+  void set_frequency(int frequency) { frequency_ = frequency; }
   int records() const { return records_; }
   int last_step() const { return last_step_; }
 

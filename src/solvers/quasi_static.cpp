@@ -93,8 +93,10 @@ ComponentSpec adaptive_spec() {
       .required_int("Maximum load step reductions in one step", "halvings allowed within one load step")
       .required_int("Maximum total load step reductions", "halvings allowed over the whole solver list")
       .optional_bool("Reduce all remaining load steps", false, "after a halving, the remaining steps use the reduced increment")
-      .optional_bool("Adaptive output frequency", false, "not supported when true")
-      .sublist("Switch to Verlet", "past the limits, go on with Verlet (its parameters; Output Frequency not supported)");
+      .optional_bool("Adaptive output frequency", false,
+                     "after a switch to Verlet, write every output at the Switch to Verlet list's Output Frequency")
+      .sublist("Switch to Verlet", "past the limits, go on with Verlet (its parameters, and with Adaptive output "
+                                   "frequency its Output Frequency)");
 }
 
 class QuasiStatic : public Solver {
@@ -262,7 +264,11 @@ class QuasiStatic : public Solver {
             timed_force(s, rc);
             s.compute_acceleration(t_prev);
             rc.steps_taken += converged_steps;
-            rc.first_step += converged_steps;
+            // Peridigm counts the load step that failed as a step: Verlet's steps are numbered on
+            // from it (its AdaptiveQuasiStaticSolver gold records land at Verlet steps 9, 19, ...).
+            rc.first_step += converged_steps + 1;
+            if (verlet_output_frequency_ > 0)
+              for (auto& o : *rc.outputs) o->set_frequency(verlet_output_frequency_);
             rc.initial_time = t_prev;
             rc.final_time = times.back();
             rc.first_solver = false;
@@ -436,6 +442,7 @@ class QuasiStatic : public Solver {
   bool verbose_ = false, reduce_remaining_ = false;
   int max_cuts_per_step_ = 4, max_cuts_total_ = 1000;
   std::unique_ptr<Solver> switch_to_verlet_;  // Adaptive Load-Stepping/Switch to Verlet
+  int verlet_output_frequency_ = 0;  // Adaptive output frequency: the outputs' frequency after a switch
   double assemble_seconds_ = 0, solve_seconds_ = 0;  // rank 0's wall time, for the summary line
 
  protected:
@@ -460,17 +467,21 @@ void QuasiStatic::read_adaptive(const Teuchos::ParameterList& p, const std::stri
     throw DeckError(join_path(apath, "Maximum total load step reductions"),
                     "must not be smaller than 'Maximum load step reductions in one step'");
   reduce_remaining_ = get_bool(a, "Reduce all remaining load steps", apath);
-  if (get_bool(a, "Adaptive output frequency", apath))
-    throw NotSupported(join_path(apath, "Adaptive output frequency"), "true");
+  const bool adaptive_output = get_bool(a, "Adaptive output frequency", apath);
   if (a.isSublist("Switch to Verlet")) {
     const std::string vpath = join_path(apath, "Switch to Verlet");
     Teuchos::ParameterList v = a.sublist("Switch to Verlet");
-    if (v.isParameter("Output Frequency"))
-      throw NotSupported(join_path(vpath, "Output Frequency"), "(value)", "the output lists keep their frequency");
+    if (v.isParameter("Output Frequency") && !adaptive_output)
+      throw NotSupported(join_path(vpath, "Output Frequency"), "(value)",
+                         "without 'Adaptive output frequency' the output lists keep their frequency");
     const auto* verlet = Registry<Solver>::instance().find("Verlet");
     verlet->spec().check(v, vpath);
     switch_to_verlet_ = verlet->make(v, vpath);
+    if (adaptive_output) verlet_output_frequency_ = get_int(v, "Output Frequency", vpath);
   }
+  if (adaptive_output && !(verlet_output_frequency_ > 0))
+    throw DeckError(join_path(apath, "Adaptive output frequency"),
+                    "true needs a 'Switch to Verlet' list with an 'Output Frequency' (the frequency after the switch)");
 }
 
 void QuasiStatic::read_time_steps(const Teuchos::ParameterList& p, const std::string& path) {
