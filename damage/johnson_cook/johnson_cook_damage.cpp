@@ -1,6 +1,8 @@
 // `Johnson Cook`: ductile damage accumulated per point from the equivalent plastic strain of a
 // plastic correspondence material (Johnson Cook Correspondence, Elastic Plastic or Isotropic
-// Hardening Correspondence), D = sum d_eqps / eps_f(triaxiality, rate, temperature). A point whose
+// Hardening Correspondence), D = sum d_eqps / eps_f(triaxiality, rate, temperature). With Stress
+// Degradation (the default) the point's stress is scaled by 1 - D / Critical Damage on the way
+// (continuum damage: it softens gradually instead of failing at full strength). A point whose
 // D reaches the Critical Damage fails: all its bonds break, so it is released (carries no force),
 // and every neighbor's shape tensor and deformation gradient are rebuilt from the bonds that
 // survive (the seed's neighbor-particle reconstruction; the correspondence kinematics weight bonds
@@ -43,7 +45,10 @@ class JohnsonCookDamage : public DamageModel {
         .optional_double("Reference Strain Rate", 1.0, "1/s", "rate0", 0.0, true)
         .optional_double("Reference Temperature", 0.0, "K", "T0 of T* (with D5; the material's Temperature is used)")
         .optional_double("Melting Temperature", 1.0, "K", "Tm of T*")
-        .optional_double("Critical Damage", 1.0, "", "D at which a point fails", 0.0, true);
+        .optional_double("Critical Damage", 1.0, "", "D at which a point fails", 0.0, true)
+        .optional_bool("Stress Degradation", true,
+                       "continuum damage: a damaged point's stress is scaled by 1 - D/Critical Damage, so it softens "
+                       "on its way to failure (false: full strength until it fails)");
   }
   JohnsonCookDamage(const Teuchos::ParameterList& p, const std::string& path) {
     p_.D1 = get_double(p, "D1", path), p_.D2 = get_double(p, "D2", path), p_.D3 = get_double(p, "D3", path);
@@ -54,6 +59,7 @@ class JohnsonCookDamage : public DamageModel {
       throw DeckError(join_path(path, "Melting Temperature"),
                       "value " + format_number(p_.Tm) + " must exceed the Reference Temperature " + format_number(p_.T0));
     critical_ = get_double(p, "Critical Damage", path);
+    degradation_ = get_bool(p, "Stress Degradation", path);
     path_ = path;
   }
 
@@ -61,6 +67,7 @@ class JohnsonCookDamage : public DamageModel {
     f.declare_bond_field(field::bond_damage);
     f.declare({kDuctileDamage, 1, /*halo=*/true});
     f.declare({kEqpsSeen, 1});
+    if (degradation_) f.declare({field::stress_degradation, 1});
   }
 
   long long update_bond_damage(const BlockContext& b) override {
@@ -87,12 +94,17 @@ class JohnsonCookDamage : public DamageModel {
       D[i] = std::min(D[i] + increment / eps_f, critical_);
       seen[i] = eqps[i];
     }
+    if (degradation_) {
+      double* degradation = f.get(field::stress_degradation);
+      for (int i = b.begin; i < b.end; ++i) degradation[i] = 1.0 - D[i] / critical_;
+    }
     return broken;
   }
 
  private:
   johnson_cook_damage::Parameters p_;
   double critical_ = 1.0;
+  bool degradation_ = true;
   std::string path_;
 };
 

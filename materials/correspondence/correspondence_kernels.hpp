@@ -15,13 +15,23 @@
 
 namespace kerf::correspondence {
 
+// Which bonds of the correspondence sums a point leaves out besides broken ones (each may be null):
+// bonds longer than support[i] (the local gradient of points at essential boundaries and contact
+// surfaces; infinity elsewhere), and bonds to a released point (released[j] > 0: a point that
+// lost its shape tensor leaves its neighbors' sums too, so it becomes a free particle instead of
+// being pushed by forces it no longer answers).
+struct BondMask {
+  const double* support = nullptr;
+  const double* released = nullptr;
+  bool skip(int i, int j, double zeta) const { return (support && zeta > support[i]) || (released && released[j] > 0.0); }
+};
+
 // A point whose shape tensor could not be inverted (or whose F is inverted) carries no
 // correspondence force: its K^-1 is zero (a positive definite K^-1 has a positive diagonal).
 inline bool is_released(const double* k_inverse) { return !(k_inverse[0] > 0.0) && !(k_inverse[4] > 0.0) && !(k_inverse[8] > 0.0); }
 
 // K^-1, F and (when `v` is given) Fdot for owned points [begin, end), in one pass over the bonds.
-// `support` (optional, per point): bonds longer than support[i] are left out of point i's sums
-// (the local gradient of points at essential boundaries and contact surfaces; infinity elsewhere).
+// `mask`: the bonds left out besides broken ones (BondMask).
 // `known_k_inverse` (optional): the points' K^-1 when it cannot have changed since it was computed.
 // Returns the number of points whose shape tensor is singular (fewer than three independent
 // surviving bonds): their K^-1 is set to zero, which marks them released (see is_released), and
@@ -30,7 +40,7 @@ template <class Omega>
 int kinematics(int begin, int end, const int* offsets, const int* neighbors, const double* x, const double* y,
                const double* v, const double* volume, const double* horizon, const float* bond_damage,
                const Omega& omega, double* k_inverse, double* deformation_gradient, double* deformation_gradient_rate,
-               const double* support = nullptr, const double* known_k_inverse = nullptr) {
+               const BondMask& mask = {}, const double* known_k_inverse = nullptr) {
   int singular = 0;
   for (int i = begin; i < end; ++i) {
     // With K^-1 known (no damage, no local gradient: it cannot have changed), only F and Fdot.
@@ -40,7 +50,7 @@ int kinematics(int begin, int end, const int* offsets, const int* neighbors, con
       const int j = neighbors[b];
       const double xi[3] = {x[3 * j] - x[3 * i], x[3 * j + 1] - x[3 * i + 1], x[3 * j + 2] - x[3 * i + 2]};
       const double zeta = std::sqrt(xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2]);
-      if (support && zeta > support[i]) continue;  // a local-gradient point: only its nearest bonds
+      if (mask.skip(i, j, zeta)) continue;  // a local-gradient point's far bonds, a released neighbor
       const double Y[3] = {y[3 * j] - y[3 * i], y[3 * j + 1] - y[3 * i + 1], y[3 * j + 2] - y[3 * i + 2]};
       const double w = omega(zeta, horizon[i]) * (bond_damage ? 1.0 - bond_damage[b] : 1.0) * volume[j];
       const double wxi[3] = {w * xi[0], w * xi[1], w * xi[2]};
@@ -64,9 +74,12 @@ int kinematics(int begin, int end, const int* offsets, const int* neighbors, con
       invertible = !is_released(Ki);
     } else {
       K[3] = K[1], K[6] = K[2], K[7] = K[5];
-      // A shape tensor this ill-conditioned (relative to its size) cannot be inverted meaningfully.
-      const double trace = mat3::trace(K);
-      invertible = trace > 0 && mat3::invert(K, Ki) > 1e-12 * trace * trace * trace;
+      // A shape tensor this ill-conditioned cannot give a meaningful F: det K against (tr K / 3)^3
+      // (1 for an isotropic neighborhood, about 0.1 to 0.5 at faces and corners of a lattice)
+      // below 1e-3 means one direction carries less than about 3e-4 of the others' weight
+      // (bonds nearly in a plane or on a line: a point that has lost most of its bonds).
+      const double third = mat3::trace(K) / 3.0;
+      invertible = third > 0 && mat3::invert(K, Ki) > 1e-3 * third * third * third;
     }
     if (!invertible) {
       for (int k = 0; k < 9; ++k) Ki[k] = 0.0;
@@ -163,13 +176,13 @@ struct Stabilization {
 // the stabilization: +T V_j on i and -T V_i on j (owned and ghost j: the caller sums ghosts into
 // their owners). The stabilization's share is also added to `stabilization_force` (Peridigm's
 // Hourglass_Force_Density) when that is given. Released points (K^-1 = 0) contribute nothing;
-// `support` as in kinematics.
+// `mask` as in kinematics.
 namespace detail {
 template <Stabilization::Kind kind, class Omega>
 void add_force(int begin, int end, const int* offsets, const int* neighbors, const double* x, const double* y,
                const double* volume, const double* horizon, const float* bond_damage, const Omega& omega,
                const double* pk1_k_inverse, const double* k_inverse, const double* deformation_gradient,
-               const Stabilization& stab, double* force, double* stabilization_force, const double* support) {
+               const Stabilization& stab, double* force, double* stabilization_force, const BondMask& mask) {
   using Kind = Stabilization::Kind;
   for (int i = begin; i < end; ++i) {
     if (is_released(k_inverse + 9 * i)) continue;
@@ -186,7 +199,7 @@ void add_force(int begin, int end, const int* offsets, const int* neighbors, con
       const int j = neighbors[b];
       const double xi[3] = {x[3 * j] - x[3 * i], x[3 * j + 1] - x[3 * i + 1], x[3 * j + 2] - x[3 * i + 2]};
       const double zeta = std::sqrt(xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2]);
-      if (support && zeta > support[i]) continue;  // the same bonds as the point's F
+      if (mask.skip(i, j, zeta)) continue;  // the same bonds as the point's F
       const double intact = bond_damage ? 1.0 - bond_damage[b] : 1.0;
       const double w = omega(zeta, horizon[i]) * intact;
       if (w == 0.0) continue;
@@ -238,21 +251,21 @@ template <class Omega>
 void add_force(int begin, int end, const int* offsets, const int* neighbors, const double* x, const double* y,
                const double* volume, const double* horizon, const float* bond_damage, const Omega& omega,
                const double* pk1_k_inverse, const double* k_inverse, const double* deformation_gradient,
-               const Stabilization& stab, double* force, double* stabilization_force, const double* support = nullptr) {
+               const Stabilization& stab, double* force, double* stabilization_force, const BondMask& mask = {}) {
   using Kind = Stabilization::Kind;
   switch (stab.kind) {
     case Kind::None:
       return detail::add_force<Kind::None>(begin, end, offsets, neighbors, x, y, volume, horizon, bond_damage, omega,
                                            pk1_k_inverse, k_inverse, deformation_gradient, stab, force, stabilization_force,
-                                           support);
+                                           mask);
     case Kind::Hourglass:
       return detail::add_force<Kind::Hourglass>(begin, end, offsets, neighbors, x, y, volume, horizon, bond_damage, omega,
                                                 pk1_k_inverse, k_inverse, deformation_gradient, stab, force,
-                                                stabilization_force, support);
+                                                stabilization_force, mask);
     case Kind::NonUniform:
       return detail::add_force<Kind::NonUniform>(begin, end, offsets, neighbors, x, y, volume, horizon, bond_damage, omega,
                                                  pk1_k_inverse, k_inverse, deformation_gradient, stab, force,
-                                                 stabilization_force, support);
+                                                 stabilization_force, mask);
   }
 }
 
@@ -262,14 +275,14 @@ void add_force(int begin, int end, const int* offsets, const int* neighbors, con
 template <class Omega>
 void nonuniform_measure(int begin, int end, const int* offsets, const int* neighbors, const double* x, const double* y,
                         const double* volume, const double* horizon, const float* bond_damage, const Omega& omega,
-                        const double* deformation_gradient, double* measure, const double* support = nullptr) {
+                        const double* deformation_gradient, double* measure, const BondMask& mask = {}) {
   for (int i = begin; i < end; ++i) {
     double num = 0.0, den = 0.0;
     for (int b = offsets[i]; b < offsets[i + 1]; ++b) {
       const int j = neighbors[b];
       const double xi[3] = {x[3 * j] - x[3 * i], x[3 * j + 1] - x[3 * i + 1], x[3 * j + 2] - x[3 * i + 2]};
       const double zeta2 = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2];
-      if (support && zeta2 > support[i] * support[i]) continue;
+      if (mask.skip(i, j, std::sqrt(zeta2))) continue;
       const double w = omega(std::sqrt(zeta2), horizon[i]) * (bond_damage ? 1.0 - bond_damage[b] : 1.0) * volume[j];
       double Fxi[3];
       mat3::apply(deformation_gradient + 9 * i, xi, Fxi);

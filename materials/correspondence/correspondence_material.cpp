@@ -71,6 +71,13 @@ CorrespondenceMaterial::CorrespondenceMaterial(const Teuchos::ParameterList& p, 
   local_radius_ = get_double(p, "Local Gradient Radius", path);
 }
 
+bool CorrespondenceMaterial::any_released(const BlockContext& b) const {
+  const double* released = b.fields->get(correspondence_field::released);
+  for (int i = 0; i < b.num_local; ++i)
+    if (released[i] > 0.0) return true;
+  return false;
+}
+
 // Which points use the local gradient this step (support = local radius) and which the full
 // horizon (support = infinity): the points whose displacement is prescribed (found once) and the
 // points contact or a rigid tool pushed in the last step. Making a whole horizon-wide layer local
@@ -103,6 +110,7 @@ void CorrespondenceMaterial::declare_fields(FieldStore& f) const {
   f.declare({cf::unrotated_stress, 9, false, false, true});
   f.declare({cf::cauchy_stress, 9});
   if (local_gradient_) f.declare({field::essential_boundary, 1});
+  f.declare({cf::released, 1, /*halo=*/true});
   declare_model_fields(f);
 }
 
@@ -135,14 +143,20 @@ void CorrespondenceMaterial::compute_force(const BlockContext& b) {
   double* F = f.get(cf::deformation_gradient);
   // Fdot shares the rotated-stress array, which is only filled after the rotation update.
   double* F_dot = f.get(cf::cauchy_stress);
-  const double* support = update_support(b);
-  // Without bond damage or local gradient the shape tensor keeps its initial value.
-  const double* known = damage || support ? nullptr : initial_k_inverse_.data();
+  double* released = f.get(cf::released);
+  correspondence::BondMask mask;
+  mask.support = update_support(b);
+  mask.released = any_released(b) ? released : nullptr;
+  // Without bond damage, local gradient or released neighbors the shape tensor keeps its
+  // initial value.
+  const double* known = damage || mask.support || mask.released ? nullptr : initial_k_inverse_.data();
   with_influence_function(b, [&](const auto& omega) {
     correspondence::kinematics(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates),
                                f.get(field::current_position), f.get(field::velocity), f.get(field::volume),
-                               f.get(field::horizon), damage, omega, k_inverse, F, F_dot, support, known);
+                               f.get(field::horizon), damage, omega, k_inverse, F, F_dot, mask, known);
   });
+  for (int i = b.begin; i < b.end; ++i)  // once released, always: a free particle
+    if (released[i] > 0.0) std::fill(k_inverse + 9 * static_cast<size_t>(i), k_inverse + 9 * static_cast<size_t>(i) + 9, 0.0);
 
   const double dt = b.dt;
   const double* V_n = f.get_old(cf::left_stretch);
@@ -167,8 +181,10 @@ void CorrespondenceMaterial::compute_force(const BlockContext& b) {
 
   // sigma = R sigma_unrotated R^T; P = J sigma F^-T; the force state needs P K^-1.
   double* cauchy = f.get(cf::cauchy_stress);
-  long long released = 0;
+  long long released_count = 0;
+  newly_released_.clear();
   const double mu = elastic_.shear, K = elastic_.bulk;
+  const double* degradation = f.has(field::stress_degradation) ? f.get(field::stress_degradation) : nullptr;
   for (int i = b.begin; i < b.end; ++i) {
     const size_t o = 9 * static_cast<size_t>(i);
     double tmp[9], F_inv[9] = {0}, P[9];
@@ -179,11 +195,14 @@ void CorrespondenceMaterial::compute_force(const BlockContext& b) {
     if (!(J > 0.0) || !std::isfinite(J)) {  // singular shape tensor, or an inverted point
       std::fill(A, A + 9, 0.0);
       std::fill(k_inverse + o, k_inverse + o + 9, 0.0);
-      ++released;
+      newly_released_.push_back(i);  // flagged after this step's force loop (every rank alike)
+      ++released_count;
       continue;
     }
+    // A damage model's stress degradation (1 - D, continuum damage) scales what the point carries.
+    const double intact = degradation ? degradation[i] : 1.0;
     mat3::mul_bt(cauchy + o, F_inv, tmp);
-    for (int k = 0; k < 9; ++k) P[k] = J * tmp[k];
+    for (int k = 0; k < 9; ++k) P[k] = intact * J * tmp[k];
     mat3::mul(P, k_inverse + o, A);
     if (stabilization_ == Stab::WuRen || stabilization_ == Stab::NonuniformElastic) {
       // The tangent shear modulus of the material's current state (mu while elastic, less once
@@ -193,15 +212,15 @@ void CorrespondenceMaterial::compute_force(const BlockContext& b) {
       // The whole stiffness follows mu_t / mu: a yielding metal's flow (isochoric, non-uniform on
       // the horizon's scale) is not resisted by its elastic bulk modulus.
       const double mu_t = stabilization_ == Stab::WuRen ? tangent_shear_modulus(f, i) : mu;
-      stiffness_[i] = stabilization_coefficient_ * (K + 4.0 / 3.0 * mu) * (mu_t / mu) * mat3::trace(k_inverse + o) / 3.0;
+      stiffness_[i] = intact * stabilization_coefficient_ * (K + 4.0 / 3.0 * mu) * (mu_t / mu) * mat3::trace(k_inverse + o) / 3.0;
     }
   }
-  if (released > 2 * warned_released_) {  // first time, then each doubling: a few lines, not one per step
+  if (released_count > 2 * warned_released_) {  // first time, then each doubling: a few lines, not one per step
     std::fprintf(stderr,
                  "warning: %s: %lld points carry no correspondence force (too few surviving bonds for an invertible "
                  "shape tensor, or det F <= 0)\n",
-                 path_.c_str(), released);
-    warned_released_ = released;
+                 path_.c_str(), released_count);
+    warned_released_ = released_count;
   }
 
   correspondence::Stabilization stab;
@@ -216,12 +235,15 @@ void CorrespondenceMaterial::compute_force(const BlockContext& b) {
     correspondence::add_force(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates),
                               f.get(field::current_position), f.get(field::volume), f.get(field::horizon), damage, omega,
                               pk1_k_inverse_.data(), k_inverse, F, stab, f.get(field::force_density),
-                              f.has(cf::hourglass_force) ? f.get(cf::hourglass_force) : nullptr, support);
+                              f.has(cf::hourglass_force) ? f.get(cf::hourglass_force) : nullptr, mask);
     if (f.has(cf::nonuniform))
       correspondence::nonuniform_measure(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates),
                                          f.get(field::current_position), f.get(field::volume), f.get(field::horizon),
-                                         damage, omega, F, f.get(cf::nonuniform), support);
+                                         damage, omega, F, f.get(cf::nonuniform), mask);
   });
+  // Neighbors leave the released points out from the next evaluation on (the flag reaches ghosts
+  // with the halo import at its start).
+  for (int i : newly_released_) released[i] = 1.0;
 }
 
 }  // namespace kerf

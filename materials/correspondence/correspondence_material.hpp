@@ -27,6 +27,7 @@ inline const std::string hourglass_force = "Hourglass_Force_Density";  // 3 per 
 inline const std::string von_mises = "Von_Mises_Stress";
 inline const std::string eqps = "Equivalent_Plastic_Strain";  // two-state
 inline const std::string nonuniform = "Nonuniform_Deformation";  // on request
+inline const std::string released = "Correspondence_Released";  // 1 once a point is released (halo)
 }  // namespace correspondence_field
 
 // The deck parameters every correspondence model accepts (common + elastic constants +
@@ -68,12 +69,15 @@ class CorrespondenceMaterial : public Material {
   std::string path_;
   // The support of each point's bonds this step (local gradient), or null when not enabled.
   const double* update_support(const BlockContext& b);
+  // Whether any local point (owned or ghost) of the block's neighborhoods has been released.
+  bool any_released(const BlockContext& b) const;
 
   std::vector<double> pk1_k_inverse_, stiffness_, support_;  // per local point: P K^-1 (9), G_i, support
   std::vector<double> initial_k_inverse_;  // K^-1 at initialization (9 per point), reused while bonds are intact
   bool local_gradient_ = false;
   double local_radius_ = 1.5;
   std::vector<char> near_boundary_;
+  std::vector<int> newly_released_;  // this step's newly released owned points
   std::map<int, bool> boundary_found_;  // per block (first owned point): constrained points found
   long long warned_released_ = 0;
 };

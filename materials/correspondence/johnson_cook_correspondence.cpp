@@ -88,7 +88,8 @@ class JohnsonCookCorrespondence : public PlasticCorrespondence {
       double dg = 0.0;
       von_mises[i] = correspondence::johnson_cook_update(d + 9 * i, dt, elastic().bulk, elastic().shear, jc_, T_n[i],
                                                          stress_n + 9 * i, stress_np1 + 9 * i, eqps_n[i], eqps + i, &dg);
-      T[i] = T_n[i] + heating * von_mises[i] * dg;
+      // A molten point has no strength left, so no plastic work heats it further.
+      T[i] = std::min(T_n[i] + heating * von_mises[i] * dg, jc_.Tm);
     }
   }
 

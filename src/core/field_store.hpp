@@ -77,6 +77,10 @@ inline const std::string bond_damage = "Bond_Damage";
 // 1 on points where a boundary condition prescribes a displacement component, else 0; filled by
 // the framework before the models initialize, only when a model declares it.
 inline const std::string essential_boundary = "Essential_Boundary";
+// A damage model's continuum degradation of the stress (1 - D per point, 1 intact), declared by
+// the damage models that soften (Johnson Cook with Degradation) and applied by the rate-form
+// (correspondence) materials.
+inline const std::string stress_degradation = "Stress_Degradation";
 }  // namespace field
 
 }  // namespace kerf
