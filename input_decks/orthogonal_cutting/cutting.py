@@ -27,6 +27,9 @@ import argparse, csv, math, os, re, subprocess, sys, time
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from scene_tools import ncdump_vars, run_summary, yaml_value  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 # ---- the measurement (REFERENCE.md: Klippel et al., Int J Adv Manuf Technol 135 (2024) 2871) ----
@@ -220,12 +223,6 @@ def stable_dt(dx, K, k_penalty, nz):
 
 
 # ---- the deck ------------------------------------------------------------------------------------------
-def yaml_value(v):
-    if isinstance(v, str):
-        return '"%s"' % v
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    return repr(float(v)) if isinstance(v, float) else str(v)
 
 
 def deck_text(s):
@@ -339,22 +336,7 @@ Peridigm:
            tend=s["tend"], safety=SAFETY, freq=s["freq"], ffreq=s["ffreq"])
 
 
-# ---- reading Exodus through ncdump (as taylor_bar.py) -------------------------------------------------
-def ncdump_vars(path, names):
-    """{name: 1-D numpy array (or list of strings for char variables)} from `ncdump -v`."""
-    text = subprocess.run(["ncdump", "-v", ",".join(names), path], capture_output=True, text=True, check=True).stdout
-    data = text[text.index("\ndata:") + 6:]
-    out = {}
-    for m in re.finditer(r"^ (\w+) =\s*(.*?);\s*$", data, re.S | re.M):
-        name, body = m.group(1), m.group(2)
-        if name not in names:
-            continue
-        if '"' in body:
-            out[name] = re.findall(r'"([^"]*)"', body)
-        else:
-            out[name] = np.array([float(v) if v.strip() != "_" else np.nan
-                                  for v in body.replace("\n", " ").split(",") if v.strip()])
-    return out
+# ---- reading Exodus (scene_tools.ncdump_vars) ---------------------------------------------------------
 
 
 def read_last_record(path):
@@ -694,15 +676,7 @@ def main():
         except (SystemExit, Exception) as e:  # noqa: BLE001 - the diagnosis is best effort
             print("cutting.py: no post-processing of the failed run (%s)" % e)
         sys.exit(1)
-    m_dt = re.search(r"Verlet: dt = (\S+) s", logtext)
-    m_steps = re.search(r"kerf: (\d+) points, (\d+) bonds .*?, (\d+) steps on (\d+) rank", logtext)
-    info = "%.1f s wall" % wall
-    if m_steps:
-        info += ", %s points, %s bonds, %s steps on %s rank(s)" % m_steps.groups()
-    if m_dt:
-        info += ", dt = %s s" % m_dt.group(1)
-        if abs(float(m_dt.group(1)) - s["dt"]) > 1e-5 * s["dt"]:
-            info += " (this script expected %.6g s)" % s["dt"]
+    info = run_summary(logtext, wall, s["dt"])
     warnings = [l.strip() for l in logtext.splitlines() if l.startswith("warning")]
     if warnings:  # kerf warns at the first occurrence and at each doubling: the last says most
         info += "\n  kerf: %d warning(s), the last: %s" % (len(warnings), warnings[-1])

@@ -22,6 +22,9 @@ import argparse, csv, math, os, re, subprocess, sys, time
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from scene_tools import ncdump_vars, run_summary, yaml_value  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 # ---- the scene (REFERENCE.md) -------------------------------------------------------------
@@ -172,12 +175,6 @@ def output_frequency(dt):
 
 
 # ---- the deck ----------------------------------------------------------------------------------
-def yaml_value(v):
-    if isinstance(v, str):
-        return '"%s"' % v
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    return repr(float(v)) if isinstance(v, float) else str(v)
 
 
 def deck_text(variant, material, stabilization, dx, gap, k_penalty, freq, coefficient=None):
@@ -235,22 +232,7 @@ Peridigm:
            safety=repr(SAFETY), freq=freq)
 
 
-# ---- reading Exodus through ncdump -------------------------------------------------------------
-def ncdump_vars(path, names):
-    """{name: 1-D numpy array (or list of strings for char variables)} from `ncdump -v`."""
-    text = subprocess.run(["ncdump", "-v", ",".join(names), path], capture_output=True, text=True, check=True).stdout
-    data = text[text.index("\ndata:") + 6:]
-    out = {}
-    for m in re.finditer(r"^ (\w+) =\s*(.*?);\s*$", data, re.S | re.M):
-        name, body = m.group(1), m.group(2)
-        if name not in names:
-            continue
-        if '"' in body:
-            out[name] = re.findall(r'"([^"]*)"', body)
-        else:
-            out[name] = np.array([float(v) if v.strip() != "_" else np.nan
-                                  for v in body.replace("\n", " ").split(",") if v.strip()])
-    return out
+# ---- reading Exodus (scene_tools.ncdump_vars) -----------------------------------------------------
 
 
 def read_exodus(path):
@@ -465,15 +447,7 @@ def main():
     logtext = open(os.path.join(out, "kerf.log")).read().replace("\r", "\n")
     if r.returncode != 0:
         sys.exit("kerf failed (exit %d); the end of %s/kerf.log:\n%s" % (r.returncode, out, logtext[-3000:]))
-    m_dt = re.search(r"Verlet: dt = (\S+) s", logtext)
-    m_steps = re.search(r"kerf: (\d+) points, (\d+) bonds .*?, (\d+) steps on (\d+) rank", logtext)
-    info = "%.1f s wall" % wall
-    if m_steps:
-        info += ", %s points, %s bonds, %s steps on %s rank(s)" % m_steps.groups()
-    if m_dt:
-        info += ", dt = %s s" % m_dt.group(1)
-        if abs(float(m_dt.group(1)) - dt) > 1e-5 * dt:
-            info += " (this script expected %.6g s: the output interval may be off)" % dt
+    info = run_summary(logtext, wall, dt)
     rows = postprocess(out, results, tag, dx, label, info)
     if args.check:
         check(rows, *args.check)
