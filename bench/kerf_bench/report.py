@@ -328,7 +328,7 @@ def section_h(res, outdir, cfg, files):
                  max(held) if held else "none", ", fails at %d m/s" % first_fail if first_fail else "", pass_fail(ok)))
     rows.append(dict(test="impact", result="PASS" if ok else "FAIL", value=max(held) if held else "",
                      limit=250, wall_s="", rc=""))
-    L.append("- (iv) large deformation with no inverted points: **not yet** (needs correspondence, issue 6).")
+    L.append("- (iv) large deformation with no inverted points: in j (the Taylor bar, its PASS/FAIL line there).")
     for (label, safety), nz in sorted(res["noise"].items(), key=lambda kv: (kv[0][0], -kv[0][1])):
         r = nz["row"]
         okn = r["rc"] == 0 and core_finite(nz.get("max_dev_from_e0"))
