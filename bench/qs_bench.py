@@ -9,9 +9,18 @@ steps over 1 s. Prints kerf's QuasiStatic summary and the wall time.
     bench/qs_bench.py --size 30 30 30 --steps 2
     bench/qs_bench.py --tangent Assembled   # Peridigm's assembled sparsity
     KERF=/tmp/kerf-bench-build/kerf bench/qs_bench.py --np 2
+    bench/qs_bench.py --growth 22 30 38 46 --steps 1 --out bench/results/qs_growth
+                                            # cubes of n^3 points: time, Newton and linear
+                                            # iterations against points, with the fitted slope
+
+The growth study: a Krylov solve with a point-block-Jacobi preconditioner needs a number of
+iterations that grows like the problem's diameter, n ~ N^(1/3), on an elliptic 3D problem, so a
+load step should cost about N^(4/3) = N^1.33 (each iteration is O(bonds) = O(N)).
 """
 import argparse
+import math
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -92,29 +101,86 @@ def deck(nx, ny, nz, steps, tangent):
 """
 
 
+def run_case(kerf, size, steps, tangent, np_):
+    """Runs one box; returns (exit code, wall s, stderr lines of interest, figures dict)."""
+    with tempfile.TemporaryDirectory() as work:
+        path = os.path.join(work, "qs_bench.xml")
+        with open(path, "w") as f:
+            f.write(deck(*size, steps, tangent))
+        cmd = [kerf, path]
+        if np_ > 1:
+            cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(np_)] + cmd
+        start = time.monotonic()
+        run = subprocess.run(cmd, cwd=work, capture_output=True, text=True)
+        wall = time.monotonic() - start
+    lines = [l for l in run.stderr.splitlines() if l.startswith("QuasiStatic:") or l.startswith("kerf: ") and "points" in l]
+    figures = {}
+    m = re.search(r"QuasiStatic: (\d+) load steps, (\d+) Newton iterations, (\d+) linear iterations", run.stderr)
+    if m:
+        figures = dict(steps=int(m.group(1)), newton=int(m.group(2)), linear=int(m.group(3)))
+    m = re.search(r"time stepping ([\d.]+) s", run.stderr)
+    if m:
+        figures["stepping_s"] = float(m.group(1))
+    return run.returncode, wall, lines, figures
+
+
+def growth(kerf, sizes, steps, tangent, np_, out):
+    rows = []
+    for n in sizes:
+        rc, wall, _, fig = run_case(kerf, (n, n, n), steps, tangent, np_)
+        rows.append(dict(n=n, points=n ** 3, rc=rc, wall_s=wall, **fig))
+        print("n = %d: %d points, exit %d, stepping %.2f s, Newton %s, linear %s" % (
+            n, n ** 3, rc, fig.get("stepping_s", float("nan")), fig.get("newton"), fig.get("linear")))
+    good = [r for r in rows if r["rc"] == 0 and "stepping_s" in r]
+
+    def slope(key):
+        xs = [math.log(r["points"]) for r in good]
+        ys = [math.log(r[key]) for r in good]
+        mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+        return sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
+
+    text = ["# QuasiStatic cost growth (bench/qs_bench.py --growth)", "",
+            "Cubes of n^3 LPS points (1 mm, delta = 3.015 mm), clamped at x = min, pulled at x = max, "
+            "%d load step(s), %s tangent, %d rank(s), Belos CG with the 3 x 3 block-Jacobi "
+            "preconditioner; kerf %s." % (steps, tangent, np_, kerf), "",
+            "| n | points | time stepping (s) | Newton iterations | linear iterations | wall (s) |", "|---|---|---|---|---|---|"]
+    for r in rows:
+        text.append("| %d | %d | %s | %s | %s | %.2f |" % (r["n"], r["points"], "%.2f" % r["stepping_s"] if "stepping_s" in r else "failed",
+                                                     r.get("newton", "-"), r.get("linear", "-"), r["wall_s"]))
+    if len(good) >= 2:
+        text += ["", "- slope of log(time stepping) against log(points): **%.2f** (expected about 1.33: "
+                     "iterations ~ N^(1/3), each O(N))" % slope("stepping_s"),
+                 "- slope of log(linear iterations) against log(points): **%.2f** (expected about 0.33)" % slope("linear")]
+    if out:
+        os.makedirs(out, exist_ok=True)
+        with open(os.path.join(out, "summary.md"), "w") as f:
+            f.write("\n".join(text) + "\n")
+        with open(os.path.join(out, "qs_growth.csv"), "w") as f:
+            f.write("n,points,rc,stepping_s,newton,linear,wall_s\n")
+            for r in rows:
+                f.write("%d,%d,%d,%s,%s,%s,%.3f\n" % (r["n"], r["points"], r["rc"], r.get("stepping_s", ""), r.get("newton", ""),
+                                                       r.get("linear", ""), r["wall_s"]))
+    print("\n".join(text))
+    return 0 if len(good) == len(rows) else 1
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--size", nargs=3, type=int, default=[40, 10, 10], metavar=("NX", "NY", "NZ"))
     ap.add_argument("--steps", type=int, default=4)
     ap.add_argument("--tangent", choices=["Matrix-Free", "Assembled"], default="Matrix-Free")
     ap.add_argument("--np", type=int, default=1)
+    ap.add_argument("--growth", nargs="+", type=int, metavar="N", help="cubes of N^3 points: the cost growth study")
+    ap.add_argument("--out", default=None, help="with --growth: folder for summary.md and qs_growth.csv")
     args = ap.parse_args()
     kerf = os.environ.get("KERF", os.path.join(HERE, "..", "build", "kerf"))
-    with tempfile.TemporaryDirectory() as work:
-        path = os.path.join(work, "qs_bench.xml")
-        with open(path, "w") as f:
-            f.write(deck(*args.size, args.steps, args.tangent))
-        cmd = [kerf, path]
-        if args.np > 1:
-            cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(args.np)] + cmd
-        start = time.monotonic()
-        run = subprocess.run(cmd, cwd=work, capture_output=True, text=True)
-        wall = time.monotonic() - start
-        for line in run.stderr.splitlines():
-            if line.startswith("QuasiStatic:") or line.startswith("kerf: ") and "points" in line:
-                print(line)
-        print(f"wall {wall:.2f} s, exit {run.returncode}")
-        return run.returncode
+    if args.growth:
+        return growth(kerf, args.growth, args.steps, args.tangent, args.np, args.out)
+    rc, wall, lines, _ = run_case(kerf, args.size, args.steps, args.tangent, args.np)
+    for line in lines:
+        print(line)
+    print(f"wall {wall:.2f} s, exit {rc}")
+    return rc
 
 
 if __name__ == "__main__":
