@@ -1,8 +1,10 @@
 """What the scene scripts (taylor_bar/taylor_bar.py, orthogonal_cutting/cutting.py) share: YAML
 values for the decks they write, the run summary from kerf's log, and reading Kerf's Exodus files
 through ncdump (Debian's netcdf-bin; no netCDF4 module needed)."""
+import os
 import re
 import subprocess
+import time
 
 import numpy as np
 
@@ -31,6 +33,18 @@ def ncdump_vars(path, names):
             out[name] = np.array([float(v) if v.strip() != "_" else np.nan
                                   for v in body.replace("\n", " ").split(",") if v.strip()])
     return out
+
+
+def run_kerf(cmd, folder):
+    """Runs `cmd` (kerf on a deck) in `folder` with its output in folder/kerf.log; returns the exit
+    code, the wall time and the log's text (progress-line carriage returns made newlines)."""
+    log_path = os.path.join(folder, "kerf.log")
+    start = time.time()
+    with open(log_path, "w") as log:
+        rc = subprocess.run(cmd, cwd=folder, stdout=log, stderr=subprocess.STDOUT, text=True).returncode
+    wall = time.time() - start
+    with open(log_path) as log:
+        return rc, wall, log.read().replace("\r", "\n")
 
 
 def run_summary(logtext, wall, expected_dt):

@@ -16,6 +16,7 @@
 #include "damage/damage_model.hpp"
 #include "damage/johnson_cook/johnson_cook_damage_kernels.hpp"
 #include "io/output_variables.hpp"
+#include "materials/correspondence/correspondence_material.hpp"
 
 #include <algorithm>
 
@@ -25,9 +26,9 @@ namespace {
 
 const std::string kDuctileDamage = "Ductile_Damage";  // D per point (halo: neighbors read it)
 const std::string kEqpsSeen = "Ductile_Damage_Eqps";  // eqps already counted into D
-const std::string kEqps = "Equivalent_Plastic_Strain";
-const std::string kCauchy = "Cauchy_Stress";
-const std::string kTemperature = "Temperature";
+const std::string& kEqps = correspondence_field::eqps;
+const std::string& kCauchy = correspondence_field::cauchy_stress;
+const std::string& kTemperature = correspondence_field::temperature;
 
 class JohnsonCookDamage : public DamageModel {
  public:

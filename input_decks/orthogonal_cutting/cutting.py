@@ -23,12 +23,12 @@ plastic strain and temperature).
 The plots need Debian's python3-matplotlib, hence /usr/bin/python3. The Exodus file is read with
 ncdump (no netCDF4 module needed). Structure and conventions follow ../taylor_bar/taylor_bar.py.
 """
-import argparse, csv, math, os, re, subprocess, sys, time
+import argparse, csv, math, os, re, subprocess, sys
 
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-from scene_tools import ncdump_vars, run_summary, yaml_value  # noqa: E402
+from scene_tools import ncdump_vars, run_kerf, run_summary, yaml_value  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -662,13 +662,9 @@ def main():
         return
 
     cmd = [os.path.abspath(args.kerf), "cutting.yaml"]
-    start = time.time()
-    with open(os.path.join(out, "kerf.log"), "w") as log:
-        rc = subprocess.run(cmd, cwd=out, stdout=log, stderr=subprocess.STDOUT, text=True)
-    wall = time.time() - start
-    logtext = open(os.path.join(out, "kerf.log")).read().replace("\r", "\n")
-    if rc.returncode != 0:
-        print("kerf failed (exit %d) after %.1f s; the end of %s/kerf.log:\n%s" % (rc.returncode, wall, out,
+    returncode, wall, logtext = run_kerf(cmd, out)
+    if returncode != 0:
+        print("kerf failed (exit %d) after %.1f s; the end of %s/kerf.log:\n%s" % (returncode, wall, out,
                                                                                   logtext[-1500:]))
         # kerf keeps the outputs up to the last record before a blow-up: reduce what there is
         try:

@@ -18,12 +18,12 @@ results/<tag>_side.png (r against z, initial and final states).
 The plots need Debian's python3-matplotlib, hence /usr/bin/python3. The Exodus file is read with
 ncdump (no netCDF4 module needed).
 """
-import argparse, csv, math, os, re, subprocess, sys, time
+import argparse, csv, math, os, re, subprocess, sys
 
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-from scene_tools import ncdump_vars, run_summary, yaml_value  # noqa: E402
+from scene_tools import ncdump_vars, run_kerf, run_summary, yaml_value  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -440,13 +440,9 @@ def main():
     cmd = [os.path.abspath(args.kerf), "taylor_bar.yaml"]
     if args.np > 1:
         cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-n", str(args.np)] + cmd
-    start = time.time()
-    with open(os.path.join(out, "kerf.log"), "w") as log:
-        r = subprocess.run(cmd, cwd=out, stdout=log, stderr=subprocess.STDOUT, text=True)
-    wall = time.time() - start
-    logtext = open(os.path.join(out, "kerf.log")).read().replace("\r", "\n")
-    if r.returncode != 0:
-        sys.exit("kerf failed (exit %d); the end of %s/kerf.log:\n%s" % (r.returncode, out, logtext[-3000:]))
+    returncode, wall, logtext = run_kerf(cmd, out)
+    if returncode != 0:
+        sys.exit("kerf failed (exit %d); the end of %s/kerf.log:\n%s" % (returncode, out, logtext[-3000:]))
     info = run_summary(logtext, wall, dt)
     rows = postprocess(out, results, tag, dx, label, info)
     if args.check:

@@ -79,23 +79,18 @@ bool CorrespondenceMaterial::any_released(const BlockContext& b) const {
 }
 
 // Which points use the local gradient this step (support = local radius) and which the full
-// horizon (support = infinity): the points whose displacement is prescribed (found once) and the
-// points contact or a rigid tool pushed in the last step. Making a whole horizon-wide layer local
+// horizon (support = infinity): the points whose displacement is prescribed and the points contact
+// or a rigid tool pushed in the last step. Making a whole horizon-wide layer local
 // was tried and is worse (docs/correspondence.md, "Local gradient").
 const double* CorrespondenceMaterial::update_support(const BlockContext& b) {
   if (!local_gradient_) return nullptr;
   FieldStore& f = *b.fields;
-  if (near_boundary_.size() < static_cast<size_t>(b.num_local)) near_boundary_.resize(b.num_local, 0);
-  if (!boundary_found_[b.begin]) {
-    const double* e = f.get(field::essential_boundary);
-    for (int i = b.begin; i < b.end; ++i) near_boundary_[i] = e[i] > 0.0;
-    boundary_found_[b.begin] = true;
-  }
+  const double* constrained = f.get(field::essential_boundary);
   const double* contact = f.has("Contact_Force_Density") ? f.get("Contact_Force_Density") : nullptr;
   const double* volume = f.get(field::volume);
   for (int i = b.begin; i < b.end; ++i) {
     const bool touched = contact && (contact[3 * i] != 0.0 || contact[3 * i + 1] != 0.0 || contact[3 * i + 2] != 0.0);
-    support_[i] = near_boundary_[i] || touched ? local_radius_ * std::cbrt(volume[i]) * (1.0 + 1e-9) : INFINITY;
+    support_[i] = constrained[i] > 0.0 || touched ? local_radius_ * std::cbrt(volume[i]) * (1.0 + 1e-9) : INFINITY;
   }
   return support_.data();
 }
@@ -185,6 +180,12 @@ void CorrespondenceMaterial::compute_force(const BlockContext& b) {
   newly_released_.clear();
   const double mu = elastic_.shear, K = elastic_.bulk;
   const double* degradation = f.has(field::stress_degradation) ? f.get(field::stress_degradation) : nullptr;
+  // The tangent shear modulus of each point's current state (mu while elastic, less once it
+  // yields), for the Wu Ren stiffness: a function of the state, not of this step's increment, so
+  // it only decreases as plastic strain grows and the stabilization can dissipate but never pump
+  // energy in (a stiffness that toggled between elastic and plastic values from step to step
+  // would). Held in stiffness_ until the stiffness itself replaces it below.
+  if (stabilization_ == Stab::WuRen) tangent_shear_moduli(b, stiffness_.data());
   for (int i = b.begin; i < b.end; ++i) {
     const size_t o = 9 * static_cast<size_t>(i);
     double tmp[9], F_inv[9] = {0}, P[9];
@@ -205,13 +206,9 @@ void CorrespondenceMaterial::compute_force(const BlockContext& b) {
     for (int k = 0; k < 9; ++k) P[k] = intact * J * tmp[k];
     mat3::mul(P, k_inverse + o, A);
     if (stabilization_ == Stab::WuRen || stabilization_ == Stab::NonuniformElastic) {
-      // The tangent shear modulus of the material's current state (mu while elastic, less once
-      // it yields). A function of the state, not of this step's increment: it only decreases as
-      // plastic strain grows, so the stabilization can dissipate but never pump energy in (a
-      // stiffness that toggled between elastic and plastic values from step to step would).
       // The whole stiffness follows mu_t / mu: a yielding metal's flow (isochoric, non-uniform on
       // the horizon's scale) is not resisted by its elastic bulk modulus.
-      const double mu_t = stabilization_ == Stab::WuRen ? tangent_shear_modulus(f, i) : mu;
+      const double mu_t = stabilization_ == Stab::WuRen ? stiffness_[i] : mu;
       stiffness_[i] = intact * stabilization_coefficient_ * (K + 4.0 / 3.0 * mu) * (mu_t / mu) * mat3::trace(k_inverse + o) / 3.0;
     }
   }

@@ -8,7 +8,7 @@
 #include "materials/elastic_constants.hpp"
 #include "materials/material.hpp"
 
-#include <map>
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -26,6 +26,7 @@ inline const std::string cauchy_stress = "Cauchy_Stress";
 inline const std::string hourglass_force = "Hourglass_Force_Density";  // 3 per point, on request
 inline const std::string von_mises = "Von_Mises_Stress";
 inline const std::string eqps = "Equivalent_Plastic_Strain";  // two-state
+inline const std::string temperature = "Temperature";  // two-state (Johnson Cook Correspondence)
 inline const std::string nonuniform = "Nonuniform_Deformation";  // on request
 inline const std::string released = "Correspondence_Released";  // 1 once a point is released (halo)
 }  // namespace correspondence_field
@@ -55,9 +56,12 @@ class CorrespondenceMaterial : public Material {
   virtual void update_stress(const BlockContext& b, double dt, const double* d, const double* stress_n,
                              double* stress_np1) = 0;
   virtual void declare_model_fields(FieldStore&) const {}
-  // The tangent shear modulus of point i's current state, for the Wu Ren stabilization: the
-  // elastic shear modulus unless the model softens (plasticity: mu H' / (H' + 3 mu)).
-  virtual double tangent_shear_modulus(const FieldStore&, int) const { return elastic_.shear; }
+  // The tangent shear modulus of each owned point's current state, for the Wu Ren stabilization,
+  // into mu_t[b.begin, b.end): the elastic shear modulus unless the model softens (plasticity:
+  // mu H' / (H' + 3 mu)).
+  virtual void tangent_shear_moduli(const BlockContext& b, double* mu_t) const {
+    std::fill(mu_t + b.begin, mu_t + b.end, elastic_.shear);
+  }
   const ElasticConstants& elastic() const { return elastic_; }
 
  private:
@@ -76,9 +80,7 @@ class CorrespondenceMaterial : public Material {
   std::vector<double> initial_k_inverse_;  // K^-1 at initialization (9 per point), reused while bonds are intact
   bool local_gradient_ = false;
   double local_radius_ = 1.5;
-  std::vector<char> near_boundary_;
   std::vector<int> newly_released_;  // this step's newly released owned points
-  std::map<int, bool> boundary_found_;  // per block (first owned point): constrained points found
   long long warned_released_ = 0;
 };
 

@@ -18,7 +18,9 @@ class ElasticPlasticCorrespondence : public PlasticCorrespondence {
       : PlasticCorrespondence(p, path), yield_(get_double(p, "Yield Stress", path)) {}
 
  protected:
-  double hardening_slope(const FieldStore&, int) const override { return 0.0; }
+  void hardening_slopes(const BlockContext& b, double* slope) const override {
+    std::fill(slope + b.begin, slope + b.end, 0.0);
+  }
 
   void update_stress(const BlockContext& b, double dt, const double* d, const double* stress_n, double* stress_np1) override {
     FieldStore& f = *b.fields;

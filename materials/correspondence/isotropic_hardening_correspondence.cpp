@@ -40,7 +40,9 @@ class IsotropicHardeningCorrespondence : public PlasticCorrespondence {
   }
 
  protected:
-  double hardening_slope(const FieldStore&, int) const override { return hardening_; }
+  void hardening_slopes(const BlockContext& b, double* slope) const override {
+    std::fill(slope + b.begin, slope + b.end, hardening_);
+  }
 
   void update_stress(const BlockContext& b, double dt, const double* d, const double* stress_n, double* stress_np1) override {
     FieldStore& f = *b.fields;

@@ -14,7 +14,7 @@ namespace kerf {
 
 namespace {
 
-const std::string kTemperature = "Temperature";
+const std::string& kTemperature = correspondence_field::temperature;
 
 class JohnsonCookCorrespondence : public PlasticCorrespondence {
  public:
@@ -70,10 +70,11 @@ class JohnsonCookCorrespondence : public PlasticCorrespondence {
   }
 
   // Strain hardening at the current temperature (the rate factor taken as 1).
-  double hardening_slope(const FieldStore& f, int i) const override {
-    const double e = f.get(correspondence_field::eqps)[i];
-    const double slope = e > 0.0 ? jc_.B * jc_.n * std::pow(e, jc_.n - 1.0) : INFINITY;
-    return slope * jc_.thermal(f.get(kTemperature)[i]);
+  void hardening_slopes(const BlockContext& b, double* slope) const override {
+    const double* eqps = b.fields->get(correspondence_field::eqps);
+    const double* T = b.fields->get(kTemperature);
+    for (int i = b.begin; i < b.end; ++i)  // (only read where eqps > 0)
+      slope[i] = eqps[i] > 0.0 ? jc_.B * jc_.n * std::pow(eqps[i], jc_.n - 1.0) * jc_.thermal(T[i]) : 0.0;
   }
 
   void update_stress(const BlockContext& b, double dt, const double* d, const double* stress_n, double* stress_np1) override {

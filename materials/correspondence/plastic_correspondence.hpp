@@ -14,14 +14,14 @@ class PlasticCorrespondence : public CorrespondenceMaterial {
     f.declare({correspondence_field::eqps, 1, false, false, /*two_state=*/true});
     f.declare({correspondence_field::von_mises, 1});
   }
-  // d sigma_y / d eqps of point i's current state.
-  virtual double hardening_slope(const FieldStore& f, int i) const = 0;
+  // d sigma_y / d eqps of each owned point's current state, into slope[b.begin, b.end).
+  virtual void hardening_slopes(const BlockContext& b, double* slope) const = 0;
   // Once yielded, the elastic-plastic tangent of J2 in shear: mu H' / (H' + 3 mu).
-  double tangent_shear_modulus(const FieldStore& f, int i) const override {
+  void tangent_shear_moduli(const BlockContext& b, double* mu_t) const override {
     const double mu = elastic().shear;
-    if (!(f.get(correspondence_field::eqps)[i] > 0.0)) return mu;
-    const double h = hardening_slope(f, i);
-    return mu * h / (h + 3.0 * mu);
+    const double* eqps = b.fields->get(correspondence_field::eqps);
+    hardening_slopes(b, mu_t);
+    for (int i = b.begin; i < b.end; ++i) mu_t[i] = eqps[i] > 0.0 ? mu * mu_t[i] / (mu_t[i] + 3.0 * mu) : mu;
   }
 };
 
