@@ -23,17 +23,48 @@ inline double failure_strain(const Parameters& p, double triaxiality, double rat
   return std::max(eps_f, 1e-12);
 }
 
-// Triaxiality of a Cauchy stress (9 values, row-major): (tr sigma / 3) / von Mises; 0 when the
-// deviator vanishes.
-inline double triaxiality(const double* sigma) {
+// Von Mises stress of a Cauchy stress (9 values, row-major).
+inline double von_mises(const double* sigma) {
   const double p = (sigma[0] + sigma[4] + sigma[8]) / 3.0;
   double s2 = 0.0;
   for (int k = 0; k < 9; ++k) {
     const double s = sigma[k] - (k % 4 == 0 ? p : 0.0);
     s2 += s * s;
   }
-  const double q = std::sqrt(1.5 * s2);
-  return q > 0.0 ? p / q : 0.0;
+  return std::sqrt(1.5 * s2);
+}
+
+// Triaxiality of a Cauchy stress: (tr sigma / 3) / von Mises; 0 when the deviator vanishes.
+inline double triaxiality(const double* sigma) {
+  const double q = von_mises(sigma);
+  return q > 0.0 ? (sigma[0] + sigma[4] + sigma[8]) / 3.0 / q : 0.0;
+}
+
+// One point's damage after a plastic strain increment d_eqps, with a fracture-energy damage
+// evolution (Hillerborg, Modeer & Petersson 1976; Abaqus's "ductile damage, displacement type,
+// linear"): the Johnson-Cook criterion only *initiates* damage, at `initiation` = sum d_eqps /
+// eps_f = 1. From there the equivalent plastic displacement u_p = L sum d_eqps (L the point's
+// characteristic length) drives D = u_p / u_f, u_f = 2 G_f / sigma_0, sigma_0 the von Mises
+// stress at initiation: a stress falling linearly as (1 - D) sigma_0 over u_f dissipates exactly
+// G_f per unit area of the band, so the energy a crack takes does not shrink with the spacing (an
+// instant or strain-only failure dissipates an energy proportional to the band width, which goes
+// to zero as the spacing is refined). The part of an increment that crosses initiation counts
+// towards u_p. Returns the new D (not capped).
+inline double evolve_damage(double d_eqps, double eps_f, double stress, double length, double fracture_energy,
+                            double& initiation, double& initiation_stress, double D) {
+  double beyond = d_eqps;  // the part of the increment after initiation
+  if (initiation < 1.0) {
+    const double needed = (1.0 - initiation) * eps_f;
+    initiation += d_eqps / eps_f;
+    if (d_eqps <= needed) return D;
+    beyond = d_eqps - needed;
+    initiation_stress = stress;
+  } else {
+    initiation += d_eqps / eps_f;
+  }
+  // A point that initiates with no stress (it should not happen: it is yielding) fails at once.
+  if (!(initiation_stress > 0.0)) return 1.0e300;
+  return D + length * beyond * initiation_stress / (2.0 * fracture_energy);
 }
 
 }  // namespace kerf::johnson_cook_damage

@@ -99,7 +99,7 @@ FORCE_SAMPLES = 500      # rows of the tool CSV over the run (a second, light ou
 STEADY_FROM = 0.5        # the steady part: tool travel from this fraction of the cut length on
 
 DEFAULTS = dict(speed=20.0, rake=0.0, clearance=7.0, edge_radius=0.035, friction=FRICTION, cut_length=8.0,
-                damage="johnson-cook", critical_damage=1.0, contact=False)
+                damage="johnson-cook", critical_damage=1.0, fracture_energy=0.0, contact=False)
 CONTACT_RADIUS = 0.9     # --contact: Short Range Force radius / dx (pairs of failed points touch below it)
 CONTACT_SEARCH = 1.5     # --contact: search radius / dx
 
@@ -118,6 +118,8 @@ def tag_of(variant, h_mm, a):
         tag += "_" + a.damage.replace("-", "_")
     if a.critical_damage != DEFAULTS["critical_damage"]:
         tag += "_dc%g" % a.critical_damage
+    if a.fracture_energy != DEFAULTS["fracture_energy"]:
+        tag += "_gf%g" % (a.fracture_energy / 1e3)
     if a.contact:
         tag += "_contact"
     return tag
@@ -231,6 +233,8 @@ def deck_text(s):
         d = dict(DAMAGE)
         if s["critical_damage"] != 1.0:
             d["Critical Damage"] = s["critical_damage"]
+        if s["fracture_energy"] > 0.0:
+            d["Fracture Energy"] = s["fracture_energy"]
         dmg = "  Damage Models:\n    Ductile:\n" + "".join("      %s: %s\n" % (k, yaml_value(v)) for k, v in d.items())
         dmg_line = '      Damage Model: "Ductile"\n'
         dmg_out = "      Ductile_Damage: true\n"
@@ -601,7 +605,7 @@ def scene(a):
                 edge_radius=radius, friction=a.friction, speed=a.speed, tool_height=height, tool_length=length, x0=x0,
                 y0=y0, approach=approach, cut=cut, kpen=kpen, dt=dt, dt_bonds=dt_bonds, dt_pen=dt_pen, tend=tend,
                 nsteps=nsteps, freq=freq, ffreq=ffreq, damage=a.damage,
-                critical_damage=a.critical_damage, contact=a.contact, measured=measured(a.h), v_min=v_min)
+                critical_damage=a.critical_damage, fracture_energy=a.fracture_energy, contact=a.contact, measured=measured(a.h), v_min=v_min)
 
 
 def main():
@@ -618,6 +622,9 @@ def main():
                    help="Johnson-Cook ductile damage (failed points are released) or none")
     a.add_argument("--critical-damage", type=float, default=DEFAULTS["critical_damage"],
                    help="Johnson-Cook damage at which a point fails (Kerf's Critical Damage, default 1)")
+    a.add_argument("--fracture-energy", type=float, default=DEFAULTS["fracture_energy"],
+                   help="G_f (J/m^2) of the Johnson-Cook damage evolution (Kerf's Fracture Energy; 0: none, the point "
+                        "fails when the Johnson-Cook sum reaches the Critical Damage)")
     a.add_argument("--contact", action="store_true",
                    help="add Short Range Force contact (Broken Bonds: Touch) so that failed points still repel")
     a.add_argument("--run", action="store_true", help="run kerf and post-process")
