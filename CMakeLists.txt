@@ -17,8 +17,8 @@ include(KerfRequire)
 find_package(MPI COMPONENTS C CXX QUIET)
 kerf_require("MPI" "libopenmpi-dev" MPI_FOUND)
 
-find_package(Trilinos QUIET COMPONENTS Teuchos Tpetra Zoltan2 NOX Thyra Stratimikos Belos Ifpack2)
-kerf_require("Trilinos (Teuchos, Tpetra, Zoltan2, NOX, Thyra, Stratimikos, Belos, Ifpack2)"
+find_package(Trilinos QUIET COMPONENTS Teuchos Tpetra Zoltan2 NOX Thyra Stratimikos Belos Ifpack2 MueLu)
+kerf_require("Trilinos (Teuchos, Tpetra, Zoltan2, NOX, Thyra, Stratimikos, Belos, Ifpack2, MueLu)"
              "trilinos-all-dev libptscotch-dev libscotch-dev" Trilinos_FOUND)
 add_library(Kerf::Trilinos INTERFACE IMPORTED)
 set_target_properties(Kerf::Trilinos PROPERTIES

@@ -159,11 +159,11 @@ TEST(QuasiStatic, AStepThatCannotConvergeStopsWithTheLastConvergedStepKept) {
   EXPECT_EQ(rec.times, (std::vector<double>{0.0, 1.0, 1.25}));
 }
 
-// The assembled stiffness (with ILU(0) or Jacobi), the matrix-free one and finite differences of
-// the force give the same answer.
+// The assembled stiffness (with ILU(0), Jacobi or MueLu through Stratimikos), the matrix-free one
+// and finite differences of the force give the same answer.
 TEST(QuasiStatic, AssembledMatrixFreeAndFiniteDifferenceTangentsAgree) {
   std::vector<std::vector<double>> results;
-  for (const char* choice : {"", "Assembled|RILUK", "Assembled|Jacobi", "Finite Difference|Jacobi"}) {
+  for (const char* choice : {"", "Assembled|RILUK", "Assembled|Jacobi", "Finite Difference|Jacobi", "Assembled|MueLu"}) {
     TempDir dir;
     std::string deck = replace_once(kDeck, "TOLERANCE", "1.0e-3");
     const std::string c = choice;
@@ -208,6 +208,8 @@ TEST(QuasiStatic, SwitchToVerletGoesOnFromTheLastConvergedStep) {
 }
 
 // Bad QuasiStatic lists stop before anything runs (exit 2), naming the deck path.
+#define kIterations "<Parameter name=\"Maximum Solver Iterations\" type=\"int\" value=\"3\"/>"
+#define kAssembledThen kIterations "<Parameter name=\"Kerf Tangent\" type=\"string\" value=\"Assembled\"/>"
 TEST(QuasiStatic, BadListsAreDeckErrors) {
   const std::string ok = replace_once(kDeck, "TOLERANCE", "1.0e-3");
   const struct {
@@ -224,6 +226,22 @@ TEST(QuasiStatic, BadListsAreDeckErrors) {
       {"<Parameter name=\"Maximum Solver Iterations\" type=\"int\" value=\"3\"/>",
        "<Parameter name=\"Maximum Solver Iterations\" type=\"int\" value=\"3\"/><Parameter name=\"Kerf Preconditioner\" type=\"string\" value=\"RILUK\"/>",
        "Solver/QuasiStatic/Kerf Preconditioner: RILUK needs the assembled tangent"},
+      {kIterations, kIterations "<Parameter name=\"Kerf Preconditioner\" type=\"string\" value=\"MueLu\"/>",
+       "Solver/QuasiStatic/Kerf Preconditioner: MueLu needs the assembled tangent"},
+      {kIterations, kIterations "<ParameterList name=\"Stratimikos\"/>",
+       "Solver/QuasiStatic/Stratimikos: a Stratimikos list needs the assembled tangent"},
+      {kIterations, kAssembledThen "<Parameter name=\"Kerf Preconditioner\" type=\"string\" value=\"RILUK\"/><ParameterList name=\"Stratimikos\"/>",
+       "Solver/QuasiStatic/Stratimikos: the list chooses the method and the preconditioner: leave out 'Belos Linear Solver' and 'Kerf Preconditioner'"},
+      {kIterations, kAssembledThen "<ParameterList name=\"Stratimikos\"><Parameter name=\"Preconditioner Typ\" type=\"string\" value=\"MueLu\"/></ParameterList>",
+       "Solver/QuasiStatic/Stratimikos/Preconditioner Typ: unknown parameter for Stratimikos (did you mean 'Preconditioner Type'?)"},
+      {kIterations, kAssembledThen "<ParameterList name=\"Stratimikos\"><Parameter name=\"Preconditioner Type\" type=\"string\" value=\"MeuLu\"/></ParameterList>",
+       "Solver/QuasiStatic/Stratimikos/Preconditioner Type: value 'MeuLu' is not one of"},
+      {kIterations, kAssembledThen "<ParameterList name=\"Stratimikos\"><ParameterList name=\"Linear Solver Types\"><ParameterList name=\"AztecOO\"/></ParameterList></ParameterList>",
+       "not supported: Solver/QuasiStatic/Stratimikos/Linear Solver Types/AztecOO = (list) (Kerf's matrices are Tpetra's: AztecOO runs as Belos"},
+      {kIterations, kAssembledThen "<ParameterList name=\"Stratimikos\"><ParameterList name=\"Linear Solver Types\"><ParameterList name=\"Belos\"><ParameterList name=\"Solver Types\"><ParameterList name=\"Pseudo Block GMRES\"><Parameter name=\"Maximum Iteration\" type=\"int\" value=\"5\"/></ParameterList></ParameterList></ParameterList></ParameterList></ParameterList>",
+       "Solver/QuasiStatic/Stratimikos: Stratimikos does not accept this list: Error, the parameter {name=\"Maximum Iteration\",type=\"int\",value=\"5\"} in the parameter (sub)list \"Pseudo Block GMRES\" was not found in the list of valid parameters! (did you mean 'Maximum Iterations'?)"},
+      {kIterations, kAssembledThen "<ParameterList name=\"Stratimikos\"><ParameterList name=\"Preconditioner Types\"><ParameterList name=\"MueLu\"><Parameter name=\"coarse: max sise\" type=\"int\" value=\"100\"/></ParameterList></ParameterList></ParameterList>",
+       "Solver/QuasiStatic/Stratimikos: Stratimikos does not accept this list: The parameter name \"coarse: max sise\" is not valid. Did you mean \"coarse: max size\"?"},
       {"<Parameter name=\"Maximum total load step reductions\" type=\"int\" value=\"2\"/>",
        "<Parameter name=\"Maximum total load step reductions\" type=\"int\" value=\"2\"/><Parameter name=\"Adaptive output frequency\" type=\"bool\" value=\"true\"/>",
        "Solver/QuasiStatic/Adaptive Load-Stepping/Adaptive output frequency: true needs a 'Switch to Verlet' list with an 'Output Frequency'"},

@@ -3,6 +3,7 @@
 #include "core/errors.hpp"
 #include "core/mat3.hpp"
 #include "solvers/implicit_support.hpp"
+#include "solvers/stratimikos_solve.hpp"
 
 #include <BelosLinearProblem.hpp>
 #include <BelosSolverFactory_Tpetra.hpp>
@@ -28,51 +29,91 @@ using MV = Tpetra::MultiVector<double, int, long long>;
 using OP = Tpetra::Operator<double, int, long long>;
 using RowMatrix = Tpetra::RowMatrix<double, int, long long>;
 
-// Sums V_row * (-d f/d y) into the matrix, leaving out every entry whose row or column is
-// prescribed (those rows and columns become the identity). Owned rows are summed by local
-// indices (`col_lid`: the column-map index of each local DOF); rows of ghost points by global
-// ids, which Tpetra sends to their owners when the matrix is fill-completed.
-class MatrixSink : public TangentSink {
+// The assembled tangent's entries as 3 x 3 blocks of point pairs, over the local row points
+// (owned, then ghosts whose rows go to their owners): the row points' sorted column points in
+// compressed rows, and 9 values per pair. A state-based material adds a dense block per
+// neighborhood ((neighbors + 1)^2 point pairs, O(N neighbors^2) per assembly); summing each
+// directly into the Tpetra matrix cost a search per DOF entry (and a std::map insertion for a
+// ghost row), which made assembly slower than the solves. Here each pair costs one binary search
+// over its row's column points, and the matrix gets each row once (flush_blocks).
+struct PointBlocks {
+  std::vector<int> row_start;  // per local row point + 1: where its column points start
+  std::vector<int> cols;       // column points (local indices), sorted within a row
+  std::vector<double> values;  // 9 per (row, column) pair, row-major 3 x 3
+
+  explicit PointBlocks(const std::vector<std::vector<int>>& rows) {
+    row_start.assign(1, 0);
+    for (const auto& r : rows) {
+      cols.insert(cols.end(), r.begin(), r.end());
+      row_start.push_back(static_cast<int>(cols.size()));
+    }
+    values.assign(9 * cols.size(), 0.0);
+  }
+  double* block(int row, int col) {
+    const int* first = cols.data() + row_start[row];
+    const int* last = cols.data() + row_start[row + 1];
+    const int* at = std::lower_bound(first, last, col);
+    // point_sparsity holds every pair a material's tangent reach gives.
+    if (at == last || *at != col) throw std::logic_error("a tangent entry outside the assembled sparsity");
+    return values.data() + 9 * (at - cols.data());
+  }
+};
+
+// Sums V_row * (-d f/d y) into the point blocks (the materials' rows of -(d f/d y) come in
+// point rows: 3 component rows of 3 * ncols values).
+class BlockSink : public TangentSink {
  public:
-  MatrixSink(Matrix& a, const long long* point_gid, const int* col_lid, int num_owned, const double* volume,
-             const double* prescribed)
-      : a_(a), gid_(point_gid), col_lid_(col_lid), num_owned_(num_owned), volume_(volume), prescribed_(prescribed) {}
+  BlockSink(PointBlocks& blocks, const double* volume) : blocks_(blocks), volume_(volume) {}
   void add(int row, int ncols, const int* cols, const double* vals) override {
     const int width = 3 * ncols;
-    const bool owned = row < num_owned_;
-    for (int r = 0; r < 3; ++r) {
-      if (prescribed_[3 * row + r] != 0.0) continue;
-      const double scale = -volume_[row];
-      lids_.clear();
-      gids_.clear();
-      vals_.clear();
-      for (int c = 0; c < ncols; ++c)
-        for (int k = 0; k < 3; ++k) {
-          const int q = 3 * cols[c] + k;
-          if (prescribed_[q] != 0.0) continue;
-          if (owned) lids_.push_back(col_lid_[q]);
-          else gids_.push_back(3 * gid_[cols[c]] + k);
-          vals_.push_back(scale * vals[r * width + 3 * c + k]);
-        }
-      if (owned)
-        a_.sumIntoLocalValues(3 * row + r, Teuchos::ArrayView<const int>(lids_), Teuchos::ArrayView<const double>(vals_));
-      else
-        a_.sumIntoGlobalValues(3 * gid_[row] + r, Teuchos::ArrayView<const long long>(gids_),
-                               Teuchos::ArrayView<const double>(vals_));
+    const double scale = -volume_[row];
+    for (int c = 0; c < ncols; ++c) {
+      double* b = blocks_.block(row, cols[c]);
+      for (int r = 0; r < 3; ++r)
+        for (int k = 0; k < 3; ++k) b[3 * r + k] += scale * vals[r * width + 3 * c + k];
     }
   }
 
  private:
-  Matrix& a_;
-  const long long* gid_;
-  const int* col_lid_;
-  int num_owned_;
+  PointBlocks& blocks_;
   const double* volume_;
-  const double* prescribed_;
-  std::vector<int> lids_;
-  std::vector<long long> gids_;
-  std::vector<double> vals_;
 };
+
+// Writes the point blocks into the matrix (filled with zeros), one DOF row at a time, leaving out
+// every entry whose row or column is prescribed (those rows and columns become the identity).
+// Owned rows by local indices (`col_lid`: the column-map index of each local DOF); rows of ghost
+// points by global ids, which Tpetra sends to their owners when the matrix is fill-completed.
+void flush_blocks(const PointBlocks& blocks, Matrix& a, const long long* point_gid, const int* col_lid, int num_owned,
+                  const double* prescribed) {
+  std::vector<int> lids;
+  std::vector<long long> gids;
+  std::vector<double> vals;
+  const int num_rows = static_cast<int>(blocks.row_start.size()) - 1;
+  for (int row = 0; row < num_rows; ++row) {
+    const bool owned = row < num_owned;
+    for (int r = 0; r < 3; ++r) {
+      if (prescribed[3 * row + r] != 0.0) continue;
+      lids.clear();
+      gids.clear();
+      vals.clear();
+      for (int e = blocks.row_start[row]; e < blocks.row_start[row + 1]; ++e) {
+        const int c = blocks.cols[e];
+        for (int k = 0; k < 3; ++k) {
+          const int q = 3 * c + k;
+          if (prescribed[q] != 0.0) continue;
+          if (owned) lids.push_back(col_lid[q]);
+          else gids.push_back(3 * point_gid[c] + k);
+          vals.push_back(blocks.values[9 * e + 3 * r + k]);
+        }
+      }
+      if (owned)
+        a.sumIntoLocalValues(3 * row + r, Teuchos::ArrayView<const int>(lids), Teuchos::ArrayView<const double>(vals));
+      else
+        a.sumIntoGlobalValues(3 * point_gid[row] + r, Teuchos::ArrayView<const long long>(gids),
+                              Teuchos::ArrayView<const double>(vals));
+    }
+  }
+}
 
 // Point-level sparsity over local points (owned then ghosts): the sorted column points of every
 // local row point. State-based (reach 2): every pair among {i} and its neighbors, for each owned
@@ -132,6 +173,9 @@ struct ImplicitSystem::Impl {
   // Finite differences: the state K is taken at (owned positions and force density).
   std::vector<double> y0, f0;
   bool analytic_diagonal = true;      // every material gives its diagonal blocks (the preconditioner)
+  // Assembled, with "MueLu" or "Stratimikos": the solver of that list.
+  std::unique_ptr<StratimikosSolver> stratimikos;
+  std::unique_ptr<PointBlocks> blocks;  // assembled: the tangent's point blocks before the matrix
 };
 
 namespace {
@@ -215,8 +259,16 @@ class BlockJacobi : public OP {
 
 }  // namespace
 
+// The options' iteration limit, or the number of rows.
+int max_iterations(const ImplicitSystem::Impl& m) {
+  const long long rows = static_cast<long long>(m.map->getGlobalNumElements());
+  return m.options.max_iterations > 0 ? m.options.max_iterations : static_cast<int>(std::min<long long>(rows, 1 << 30));
+}
+
 LinearSolveResult solve_with(ImplicitSystem::Impl& m, const std::string& preconditioner, double tolerance,
                              const Teuchos::RCP<MV>& b, const Teuchos::RCP<MV>& sol) {
+  if (preconditioner == "MueLu" || preconditioner == "Stratimikos")
+    return m.stratimikos->solve(m.matrix, *b, *sol, tolerance, max_iterations(m));
   Teuchos::RCP<const OP> op = m.options.matrix_free ? Teuchos::RCP<const OP>(Teuchos::rcp(new TangentOperator(m)))
                                                     : Teuchos::RCP<const OP>(m.matrix);
   auto problem = Teuchos::rcp(new Belos::LinearProblem<double, MV, OP>(op, sol, b));
@@ -249,8 +301,7 @@ LinearSolveResult solve_with(ImplicitSystem::Impl& m, const std::string& precond
   if (!problem->setProblem()) throw RunError("the linear system of the implicit solver could not be set up");
   auto params = Teuchos::rcp(new Teuchos::ParameterList);
   const long long rows = static_cast<long long>(m.map->getGlobalNumElements());
-  params->set("Maximum Iterations", m.options.max_iterations > 0 ? m.options.max_iterations
-                                                                  : static_cast<int>(std::min<long long>(rows, 1 << 30)));
+  params->set("Maximum Iterations", max_iterations(m));
   params->set("Convergence Tolerance", tolerance);
   if (m.options.method == "GMRES") params->set("Num Blocks", static_cast<int>(std::min<long long>(rows, 300)));
   Belos::SolverFactory<double, MV, OP> factory;
@@ -286,8 +337,8 @@ ImplicitSystem::ImplicitSystem(Scene& s, const LinearSolverOptions& options) : i
   m.scene = &s;
   if (m.options.finite_difference) m.options.matrix_free = true;
   if (m.options.matrix_free) {
-    if (m.options.preconditioner == "RILUK")
-      throw RunError("the RILUK preconditioner needs the assembled tangent ('Kerf Tangent' = 'Assembled')");
+    if (m.options.preconditioner == "RILUK" || m.options.preconditioner == "MueLu" || m.options.preconditioner == "Stratimikos")
+      throw RunError("the " + m.options.preconditioner + " preconditioner needs the assembled tangent ('Kerf Tangent' = 'Assembled')");
     m.fixed.assign(3 * static_cast<size_t>(m.num_owned), 0);
     m.mass.assign(3 * static_cast<size_t>(m.num_owned), 0.0);
     m.block_inverse.assign(9 * static_cast<size_t>(m.num_owned), 0.0);
@@ -317,6 +368,7 @@ ImplicitSystem::ImplicitSystem(Scene& s, const LinearSolverOptions& options) : i
       graph->insertGlobalIndices(3 * m.point_gid[a] + d, Teuchos::ArrayView<const long long>(cols));
   }
   graph->fillComplete(m.map, m.map);
+  m.blocks = std::make_unique<PointBlocks>(rows);
   m.matrix = Teuchos::rcp(new Matrix(graph));
   m.matrix->fillComplete(m.map, m.map);
   m.prescribed.assign(3 * static_cast<size_t>(s.dec.num_local), 0.0);
@@ -324,6 +376,10 @@ ImplicitSystem::ImplicitSystem(Scene& s, const LinearSolverOptions& options) : i
   m.col_lid.resize(3 * static_cast<size_t>(s.dec.num_local));
   for (int a = 0; a < s.dec.num_local; ++a)
     for (int d = 0; d < 3; ++d) m.col_lid[3 * a + d] = col_map->getLocalElement(3 * m.point_gid[a] + d);
+  if (m.options.preconditioner == "MueLu")
+    m.stratimikos = std::make_unique<StratimikosSolver>(stratimikos_muelu_list(m.options.method, global_rows()));
+  else if (m.options.preconditioner == "Stratimikos")
+    m.stratimikos = std::make_unique<StratimikosSolver>(*m.options.stratimikos);
 }
 
 ImplicitSystem::~ImplicitSystem() = default;
@@ -371,11 +427,12 @@ void ImplicitSystem::assemble(Scene& s, const char* prescribed, const double* di
   for (int k = 0; k < 3 * m.num_owned; ++k) m.prescribed[k] = prescribed[k] ? 1.0 : 0.0;
   if (s.halo) s.halo->import(m.prescribed.data(), 3);
   // Positions of ghosts (and any halo state of the models) as the last force evaluation left them.
+  std::fill(m.blocks->values.begin(), m.blocks->values.end(), 0.0);
+  BlockSink sink(*m.blocks, s.fields.get(field::volume));
+  for (auto& b : s.blocks) b.material->add_tangent(s.context(b), sink);
   m.matrix->resumeFill();
   m.matrix->setAllToScalar(0.0);
-  MatrixSink sink(*m.matrix, m.point_gid.data(), m.col_lid.data(), m.num_owned, s.fields.get(field::volume),
-                  m.prescribed.data());
-  for (auto& b : s.blocks) b.material->add_tangent(s.context(b), sink);
+  flush_blocks(*m.blocks, *m.matrix, m.point_gid.data(), m.col_lid.data(), m.num_owned, m.prescribed.data());
   for (int k = 0; k < 3 * m.num_owned; ++k) {
     const double value = prescribed[k] ? 1.0 : diagonal ? diagonal[k] : 0.0;
     if (value == 0.0) continue;
@@ -383,6 +440,7 @@ void ImplicitSystem::assemble(Scene& s, const char* prescribed, const double* di
     m.matrix->sumIntoLocalValues(k, Teuchos::ArrayView<const int>(&lid, 1), Teuchos::ArrayView<const double>(&value, 1));
   }
   m.matrix->fillComplete(m.map, m.map);
+  if (m.stratimikos) m.stratimikos->matrix_changed();
 }
 
 LinearSolveResult ImplicitSystem::solve(const double* rhs, double* x, double tolerance) {
@@ -397,9 +455,10 @@ LinearSolveResult ImplicitSystem::solve(const double* rhs, double* x, double tol
   }
   sol->putScalar(0.0);
   LinearSolveResult result;
-  // A breakdown (CG meeting a non-positive curvature, a bad pivot in the factorization) is
-  // retried with the next, more robust preconditioner (ILU(0) of a peridynamic stiffness need
-  // not be positive definite; Jacobi of an SPD matrix is); if every one fails, the solve failed
+  // A breakdown (CG meeting a non-positive curvature, a bad pivot in the factorization, a
+  // multigrid setup that fails) is retried with the next, more robust preconditioner (ILU(0) of
+  // a peridynamic stiffness need not be positive definite; Jacobi of an SPD matrix is): RILUK,
+  // MueLu or the Stratimikos list, then Jacobi, then None. If every one fails, the solve failed
   // and the nonlinear solver cuts the load step.
   std::vector<std::string> chain{m.options.preconditioner};
   for (const char* p : {"Jacobi", "None"})

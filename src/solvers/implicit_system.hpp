@@ -5,12 +5,17 @@
 // product, a 3 x 3 block-Jacobi preconditioner from the diagonal blocks), finite-difference
 // (K w = -V (f(y + eps w) - f(y)) / eps, one force evaluation per product, for materials without
 // an analytic tangent), or assembled (a Tpetra CrsMatrix with the peridynamic sparsity,
-// O(neighbors^2) entries per point for state-based materials, Ifpack2 preconditioners).
-// Trilinos stays inside implicit_system.cpp.
+// O(neighbors^2) entries per point for state-based materials, Ifpack2 preconditioners, or
+// Stratimikos: Belos with Ifpack2 or MueLu, stratimikos_solve.hpp). Trilinos stays inside
+// implicit_system.cpp and stratimikos_solve.cpp (a parameter list is only named here).
 #include "solvers/scene.hpp"
 
 #include <memory>
 #include <string>
+
+namespace Teuchos {
+class ParameterList;
+}
 
 namespace kerf {
 
@@ -19,7 +24,11 @@ struct LinearSolverOptions {
   bool finite_difference = false;        // matrix-free by force differences (any material)
   std::string method = "CG";             // Belos: "CG" (K is symmetric positive definite) or "GMRES"
   std::string preconditioner = "Jacobi";  // "Jacobi" (3 x 3 blocks matrix-free, Ifpack2's point Jacobi
-                                         // assembled), "RILUK" (ILU(0), assembled only) or "None"
+                                         // assembled), "RILUK" (ILU(0), assembled only), "MueLu"
+                                         // (through Stratimikos, assembled only), "Stratimikos" (the
+                                         // `stratimikos` list decides, assembled only) or "None"
+  std::shared_ptr<const Teuchos::ParameterList> stratimikos;  // with "Stratimikos": the list, in
+                                                              // Stratimikos' names
   int max_iterations = 0;                // 0: the number of rows
   double tolerance = 1e-8;               // relative residual of the linear solve
 };
@@ -29,6 +38,15 @@ struct LinearSolveResult {
   int iterations = 0;
   std::string message;  // why the solver stopped, when it threw
 };
+
+// A deck's `Stratimikos` list (at deck path `path`) checked and returned in Stratimikos' own
+// names: Kerf checks the names and choices it knows (did-you-mean), maps the Epetra packages of
+// Peridigm's decks to their Tpetra successors (Linear Solver Type AztecOO -> Belos, Amesos ->
+// Amesos2; Preconditioner Type Ifpack -> Ifpack2, ML -> MueLu), then has Stratimikos, Belos,
+// Ifpack2 and MueLu build and run the solver once on a one-point probe, since they check their
+// own options only then. Throws DeckError (NotSupported for an Epetra package's options list).
+std::shared_ptr<const Teuchos::ParameterList> checked_stratimikos_list(const Teuchos::ParameterList& deck,
+                                                                       const std::string& path);
 
 class ImplicitSystem {
  public:

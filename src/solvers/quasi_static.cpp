@@ -118,8 +118,9 @@ class QuasiStatic : public Solver {
                          "relative residual of each linear solve (Peridigm's default is 1e-4)", 0.0, true)
         .optional_bool("Belos Print Status", false, "accepted for Peridigm decks (Kerf logs linear iterations per load step)")
         .optional_string("Kerf Preconditioner", "Jacobi",
-                         "preconditioner of the linear solves: Jacobi (3x3 blocks matrix-free, Ifpack2's assembled), RILUK (ILU(0), assembled only; falls back to Jacobi if it breaks down) or None",
-                         {"Jacobi", "RILUK", "None"})
+                         "preconditioner of the linear solves: Jacobi (3x3 blocks matrix-free, Ifpack2's assembled), RILUK (ILU(0), assembled only), "
+                         "MueLu (smoothed aggregation through Stratimikos, assembled only) or None; RILUK and MueLu fall back to Jacobi if they fail",
+                         {"Jacobi", "RILUK", "MueLu", "None"})
         .optional_string("Kerf Tangent", "Matrix-Free",
                          "Matrix-Free: the analytic K applied in O(bonds) per product (3x3 block Jacobi; finite-difference products "
                          "when a material has no analytic tangent); Assembled: a CrsMatrix "
@@ -128,6 +129,10 @@ class QuasiStatic : public Solver {
         .optional_double("Damped Newton Diagonal Scale Factor", 1.0001, "", "accepted at its default only (Kerf halves the load step instead of damping)")
         .optional_double("Damped Newton Diagonal Shift Factor", 0.00001, "", "accepted at its default only (as above)")
         .optional_bool("Verbose", false, "log every Newton iteration's residual")
+        .sublist("Stratimikos", "the linear solves through Stratimikos with this list (Linear Solver Type Belos or Amesos2, "
+                                "Preconditioner Type MueLu, Ifpack2 or None, their options lists; Peridigm's AztecOO, Amesos, "
+                                "Ifpack, ML run as Belos, Amesos2, Ifpack2, MueLu); assembled only, instead of Belos Linear Solver "
+                                "and Kerf Preconditioner")
         .sublist("Adaptive Load-Stepping", "Peridigm's halving limits; without it Kerf halves a step up to 4 times (1000 in all)");
   }
 
@@ -142,8 +147,9 @@ class QuasiStatic : public Solver {
     linear_.preconditioner = get_string(p, "Kerf Preconditioner", path);
     linear_.matrix_free = get_string(p, "Kerf Tangent", path) != "Assembled";
     linear_.finite_difference = get_string(p, "Kerf Tangent", path) == "Finite Difference";
-    if (linear_.matrix_free && linear_.preconditioner == "RILUK")
-      throw DeckError(join_path(path, "Kerf Preconditioner"), "RILUK needs the assembled tangent ('Kerf Tangent' = 'Assembled')");
+    const bool chosen = get_string(p, "Belos Linear Solver", path) != "BlockCG" || linear_.preconditioner != "Jacobi";
+    read_stratimikos(p, path, chosen ? "'Belos Linear Solver' and 'Kerf Preconditioner'" : "");
+    check_assembled(join_path(path, linear_.stratimikos ? "Stratimikos" : "Kerf Preconditioner"), "'Kerf Tangent' = 'Assembled'");
     verbose_ = get_bool(p, "Verbose", path);
     if (get_double(p, "Damped Newton Diagonal Scale Factor", path) != 1.0001)
       throw NotSupported(join_path(path, "Damped Newton Diagonal Scale Factor"),
@@ -350,6 +356,25 @@ class QuasiStatic : public Solver {
     const double hi = std::max({m[n - 1], m[n - 2], m[n - 3]}), lo = std::min({m[n - 1], m[n - 2], m[n - 3]});
     if (!(hi < 2.0 * lo) || !(m[0] > 1e3 * hi)) return "";
     return "; the residual stalls near " + fmt6(lo) + ", likely the round-off of the force sums: the tolerance may be too small";
+  }
+
+  // The `Stratimikos` list of `p` (at `path`), when it has one: the linear solves go through it.
+  // `conflict`: the deck's other choices of method and preconditioner that it gave ("" if none),
+  // which a list replaces.
+  void read_stratimikos(const Teuchos::ParameterList& p, const std::string& path, const std::string& conflict) {
+    if (!p.isSublist("Stratimikos")) return;
+    const std::string spath = join_path(path, "Stratimikos");
+    if (!conflict.empty()) throw DeckError(spath, "the list chooses the method and the preconditioner: leave out " + conflict);
+    linear_.stratimikos = checked_stratimikos_list(p.sublist("Stratimikos"), spath);
+    linear_.preconditioner = "Stratimikos";
+  }
+
+  // RILUK, MueLu and a Stratimikos list precondition with the matrix: `where` (a deck path) says
+  // which, `how` how to assemble it.
+  void check_assembled(const std::string& where, const std::string& how) const {
+    const std::string& p = linear_.preconditioner;
+    if (linear_.matrix_free && (p == "RILUK" || p == "MueLu" || p == "Stratimikos"))
+      throw DeckError(where, (p == "Stratimikos" ? std::string("a Stratimikos list") : p) + " needs the assembled tangent (" + how + ")");
   }
 
   double residual(Scene& s, RunControl& rc, double t, const std::vector<double>& du, const std::vector<char>& prescribed,
@@ -766,15 +791,21 @@ class NoxQuasiStatic : public QuasiStatic {
     ComponentSpec("Linear Solver", "NOX linear solver")
         .optional_string("Jacobian Operator", "Matrix-Free", "Matrix-Free: Kerf's matrix-free tangent; Derivative: the assembled one",
                          {"Matrix-Free", "Derivative"})
-        .optional_string("Preconditioner", "None", "None, or User Defined / AztecOO: Kerf's Jacobi",
-                         {"None", "User Defined", "AztecOO"})
+        .optional_string("Preconditioner", "None",
+                         "None; User Defined / AztecOO: Kerf's Jacobi; MueLu / ML: MueLu through Stratimikos (Derivative only)",
+                         {"None", "User Defined", "AztecOO", "MueLu", "ML"})
         .optional_int("Max Iterations", 0, "linear iterations per solve; 0: the number of unknowns")
         .optional_double("Tolerance", 1e-8, "", "relative residual of each linear solve (Kerf's default)", 0.0, true)
+        .sublist("Stratimikos", "the linear solves through Stratimikos with this list, as QuasiStatic's (Derivative only, "
+                                "instead of Preconditioner)")
         .check(l, lpath);
     linear_.matrix_free = get_string(l, "Jacobian Operator", lpath) == "Matrix-Free";
-    linear_.preconditioner = get_string(l, "Preconditioner", lpath) == "None" ? "None" : "Jacobi";
+    const std::string preconditioner = get_string(l, "Preconditioner", lpath);
+    linear_.preconditioner = preconditioner == "None" ? "None" : preconditioner == "MueLu" || preconditioner == "ML" ? "MueLu" : "Jacobi";
     linear_.max_iterations = get_int(l, "Max Iterations", lpath);
     linear_.tolerance = get_double(l, "Tolerance", lpath);
+    read_stratimikos(l, lpath, preconditioner != "None" ? "'Preconditioner'" : "");
+    check_assembled(join_path(lpath, linear_.stratimikos ? "Stratimikos" : "Preconditioner"), "'Jacobian Operator' = 'Derivative'");
   }
 
   void check_line_search(const std::string& path) {
