@@ -12,6 +12,9 @@ steps over 1 s. Prints kerf's QuasiStatic summary and the wall time.
     bench/qs_bench.py --growth 22 30 38 46 --steps 1 --out bench/results/qs_growth
                                             # cubes of n^3 points: time, Newton and linear
                                             # iterations against points, with the fitted slope
+    bench/qs_bench.py --growth 10 13 16 --steps 1 --tangent Assembled --preconditioner MueLu \
+        --out bench/results/qs_growth_muelu # the same with MueLu on the assembled tangent
+                                            # (assembly and solve times apart)
 
 The growth study: a Krylov solve with a point-block-Jacobi preconditioner needs a number of
 iterations that grows like the problem's diameter, n ~ N^(1/3), on an elliptic 3D problem, so a
@@ -29,7 +32,7 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 
-def deck(nx, ny, nz, steps, tangent):
+def deck(nx, ny, nz, steps, tangent, preconditioner="Jacobi"):
     left = " ".join(str(1 + j * nx + k * nx * ny) for k in range(nz) for j in range(ny))
     right = " ".join(str(nx + j * nx + k * nx * ny) for k in range(nz) for j in range(ny))
 
@@ -88,6 +91,7 @@ def deck(nx, ny, nz, steps, tangent):
       <Parameter name="Number of Load Steps" type="int" value="{steps}"/>
       <Parameter name="Maximum Solver Iterations" type="int" value="20"/>
       <Parameter name="Kerf Tangent" type="string" value="{tangent}"/>
+      <Parameter name="Kerf Preconditioner" type="string" value="{preconditioner}"/>
     </ParameterList>
   </ParameterList>
   <ParameterList name="Output">
@@ -101,12 +105,12 @@ def deck(nx, ny, nz, steps, tangent):
 """
 
 
-def run_case(kerf, size, steps, tangent, np_):
+def run_case(kerf, size, steps, tangent, np_, preconditioner="Jacobi"):
     """Runs one box; returns (exit code, wall s, stderr lines of interest, figures dict)."""
     with tempfile.TemporaryDirectory() as work:
         path = os.path.join(work, "qs_bench.xml")
         with open(path, "w") as f:
-            f.write(deck(*size, steps, tangent))
+            f.write(deck(*size, steps, tangent, preconditioner))
         cmd = [kerf, path]
         if np_ > 1:
             cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(np_)] + cmd
@@ -121,16 +125,27 @@ def run_case(kerf, size, steps, tangent, np_):
     m = re.search(r"time stepping ([\d.]+) s", run.stderr)
     if m:
         figures["stepping_s"] = float(m.group(1))
+    m = re.search(r"stiffness assembly ([\d.]+) s, linear solves ([\d.]+) s", run.stderr)
+    if m:
+        figures["assembly_s"], figures["solve_s"] = float(m.group(1)), float(m.group(2))
     return run.returncode, wall, lines, figures
 
 
-def growth(kerf, sizes, steps, tangent, np_, out):
+PRECONDITIONERS = {
+    ("Matrix-Free", "Jacobi"): "the 3 x 3 block-Jacobi preconditioner",
+    ("Assembled", "Jacobi"): "Ifpack2's point Jacobi",
+    ("Assembled", "MueLu"): "MueLu (smoothed aggregation, through Stratimikos)",
+}
+
+
+def growth(kerf, sizes, steps, tangent, np_, out, preconditioner="Jacobi"):
     rows = []
     for n in sizes:
-        rc, wall, _, fig = run_case(kerf, (n, n, n), steps, tangent, np_)
+        rc, wall, _, fig = run_case(kerf, (n, n, n), steps, tangent, np_, preconditioner)
         rows.append(dict(n=n, points=n ** 3, rc=rc, wall_s=wall, **fig))
-        print("n = %d: %d points, exit %d, stepping %.2f s, Newton %s, linear %s" % (
-            n, n ** 3, rc, fig.get("stepping_s", float("nan")), fig.get("newton"), fig.get("linear")))
+        print("n = %d: %d points, exit %d, stepping %.2f s (assembly %s s, solves %s s), Newton %s, linear %s" % (
+            n, n ** 3, rc, fig.get("stepping_s", float("nan")), fig.get("assembly_s"), fig.get("solve_s"), fig.get("newton"),
+            fig.get("linear")))
     good = [r for r in rows if r["rc"] == 0 and "stepping_s" in r]
 
     def slope(key):
@@ -141,25 +156,31 @@ def growth(kerf, sizes, steps, tangent, np_, out):
 
     text = ["# QuasiStatic cost growth (bench/qs_bench.py --growth)", "",
             "Cubes of n^3 LPS points (1 mm, delta = 3.015 mm), clamped at x = min, pulled at x = max, "
-            "%d load step(s), %s tangent, %d rank(s), Belos CG with the 3 x 3 block-Jacobi "
-            "preconditioner; kerf %s." % (steps, tangent, np_, kerf), "",
-            "| n | points | time stepping (s) | Newton iterations | linear iterations | wall (s) |", "|---|---|---|---|---|---|"]
+            "%d load step(s), %s tangent, %d rank(s), Belos CG preconditioned by %s; kerf %s." % (
+                steps, tangent, np_, PRECONDITIONERS[(tangent, preconditioner)], kerf), "",
+            "| n | points | time stepping (s) | stiffness assembly (s) | linear solves (s) | Newton iterations | linear iterations | wall (s) |",
+            "|---|---|---|---|---|---|---|---|"]
     for r in rows:
-        text.append("| %d | %d | %s | %s | %s | %.2f |" % (r["n"], r["points"], "%.2f" % r["stepping_s"] if "stepping_s" in r else "failed",
-                                                     r.get("newton", "-"), r.get("linear", "-"), r["wall_s"]))
+        text.append("| %d | %d | %s | %s | %s | %s | %s | %.2f |" % (
+            r["n"], r["points"], "%.2f" % r["stepping_s"] if "stepping_s" in r else "failed", r.get("assembly_s", "-"),
+            r.get("solve_s", "-"), r.get("newton", "-"), r.get("linear", "-"), r["wall_s"]))
     if len(good) >= 2:
-        text += ["", "- slope of log(time stepping) against log(points): **%.2f** (expected about 1.33: "
-                     "iterations ~ N^(1/3), each O(N))" % slope("stepping_s"),
-                 "- slope of log(linear iterations) against log(points): **%.2f** (expected about 0.33)" % slope("linear")]
+        text += ["", "- slope of log(time stepping) against log(points): **%.2f** (expected about 1.33 with a point "
+                     "preconditioner: iterations ~ N^(1/3), each O(N); about 1 with multigrid: iterations bounded)" % slope("stepping_s"),
+                 "- slope of log(linear iterations) against log(points): **%.2f** (expected about 0.33, or 0)" % slope("linear")]
+        for key, what in (("assembly_s", "stiffness assembly"), ("solve_s", "linear solves")):
+            if all(r.get(key, 0) > 0 for r in good):
+                text.append("- slope of log(%s) against log(points): **%.2f**" % (what, slope(key)))
     if out:
         os.makedirs(out, exist_ok=True)
         with open(os.path.join(out, "summary.md"), "w") as f:
             f.write("\n".join(text) + "\n")
         with open(os.path.join(out, "qs_growth.csv"), "w") as f:
-            f.write("n,points,rc,stepping_s,newton,linear,wall_s\n")
+            f.write("n,points,rc,stepping_s,assembly_s,solve_s,newton,linear,wall_s\n")
             for r in rows:
-                f.write("%d,%d,%d,%s,%s,%s,%.3f\n" % (r["n"], r["points"], r["rc"], r.get("stepping_s", ""), r.get("newton", ""),
-                                                       r.get("linear", ""), r["wall_s"]))
+                f.write("%d,%d,%d,%s,%s,%s,%s,%s,%.3f\n" % (
+                    r["n"], r["points"], r["rc"], r.get("stepping_s", ""), r.get("assembly_s", ""), r.get("solve_s", ""),
+                    r.get("newton", ""), r.get("linear", ""), r["wall_s"]))
     print("\n".join(text))
     return 0 if len(good) == len(rows) else 1
 
@@ -169,14 +190,16 @@ def main():
     ap.add_argument("--size", nargs=3, type=int, default=[40, 10, 10], metavar=("NX", "NY", "NZ"))
     ap.add_argument("--steps", type=int, default=4)
     ap.add_argument("--tangent", choices=["Matrix-Free", "Assembled"], default="Matrix-Free")
+    ap.add_argument("--preconditioner", choices=["Jacobi", "MueLu"], default="Jacobi",
+                    help="Kerf Preconditioner (MueLu needs --tangent Assembled)")
     ap.add_argument("--np", type=int, default=1)
     ap.add_argument("--growth", nargs="+", type=int, metavar="N", help="cubes of N^3 points: the cost growth study")
     ap.add_argument("--out", default=None, help="with --growth: folder for summary.md and qs_growth.csv")
     args = ap.parse_args()
     kerf = os.environ.get("KERF", os.path.join(HERE, "..", "build", "kerf"))
     if args.growth:
-        return growth(kerf, args.growth, args.steps, args.tangent, args.np, args.out)
-    rc, wall, lines, _ = run_case(kerf, args.size, args.steps, args.tangent, args.np)
+        return growth(kerf, args.growth, args.steps, args.tangent, args.np, args.out, args.preconditioner)
+    rc, wall, lines, _ = run_case(kerf, args.size, args.steps, args.tangent, args.np, args.preconditioner)
     for line in lines:
         print(line)
     print(f"wall {wall:.2f} s, exit {rc}")
