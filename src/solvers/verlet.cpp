@@ -19,13 +19,22 @@ class Verlet : public Solver {
         .optional_double("Fixed dt", 0.0, "s", "time step; when absent, the Silling-Askari stable estimate", 0.0)
         .optional_double("Safety Factor", 1.0, "", "multiplies the time step (fixed or estimated), as in Peridigm", 0.0,
                          true)
-        .optional_double("Numerical Damping", 0.0, "", "not supported when non-zero", 0.0)
+        .optional_double("Numerical Damping", 0.0, "",
+                         "fraction of every free point's velocity removed per step, after the first half kick "
+                         "(PeriHub's Peridigm: v <- (1 - eta) v); below 1. 0 (default): undamped; "
+                         "-ln(1 - eta)/dt is the equivalent mass-proportional damping rate c (1/s)",
+                         0.0)
         .optional_int("Output Frequency", 0, "accepted for Peridigm decks (the Output list's frequency is used)");
   }
   Verlet(const Teuchos::ParameterList& p, const std::string& path)
-      : fixed_dt_(get_double(p, "Fixed dt", path)), safety_(get_double(p, "Safety Factor", path)), path_(path) {
-    if (get_double(p, "Numerical Damping", path) != 0.0)
-      throw NotSupported(join_path(path, "Numerical Damping"), std::to_string(get_double(p, "Numerical Damping", path)));
+      : fixed_dt_(get_double(p, "Fixed dt", path)),
+        safety_(get_double(p, "Safety Factor", path)),
+        damping_(get_double(p, "Numerical Damping", path)),
+        path_(path) {
+    if (!(damping_ < 1.0))
+      throw DeckError(join_path(path, "Numerical Damping"),
+                      "value " + fmt(damping_) + " out of range (expected >= 0 and < 1: the fraction of the velocity "
+                      "removed per step)");
   }
 
   void run(Scene& s, RunControl& rc) override {
@@ -52,6 +61,7 @@ class Verlet : public Solver {
     const double* x = s.fields.get(field::coordinates);
     BCState bc = s.bc_state();
     const double half_dt = 0.5 * dt;
+    const double keep = 1.0 - damping_;
 
     auto force_timed = [&](double t) {
       auto start = std::chrono::steady_clock::now();
@@ -75,10 +85,17 @@ class Verlet : public Solver {
     Progress progress(rc.quiet || s.rank != 0, nsteps, static_cast<double>(s.global_bonds));
     if (s.rank == 0 && !rc.quiet)
       progress.note("Verlet: dt = " + fmt(dt) + " s (stable estimate " + fmt(stable) + " s), " +
-                    std::to_string(nsteps) + " steps");
+                    std::to_string(nsteps) + " steps" +
+                    (damping_ > 0 ? ", numerical damping " + fmt(damping_) + " per step (c = " +
+                                        fmt(-std::log1p(-damping_) / dt) + " 1/s)"
+                                  : std::string()));
     for (long long step = first; step <= nsteps; ++step) {
       const double t_old = t0 + (step - 1) * dt, t_new = t0 + step * dt;
       for (int k = 0; k < n3; ++k) v[k] += half_dt * a[k];
+      // Numerical Damping (PeriHub's Peridigm): v^{n+1/2} <- (1 - eta) v^{n+1/2}, before the
+      // prescribed DOFs take their velocity (so they are not damped); skipped when zero.
+      if (damping_ > 0)
+        for (int k = 0; k < n3; ++k) v[k] *= keep;
       for (auto& c : s.conditions) c->set_velocity(bc, t_old, t_new);
       // y = (x + u^n) + dt v^{n+1/2}, then u^{n+1} = u^n + dt v^{n+1/2}: Peridigm's order of
       // operations, so results agree to the last bit where the arithmetic is the same.
@@ -147,7 +164,7 @@ class Verlet : public Solver {
                    " s; likely cause: " + cause + ". Output up to the last written record is kept.");
   }
 
-  double fixed_dt_, safety_;
+  double fixed_dt_, safety_, damping_;
   std::string path_;
 };
 

@@ -6,6 +6,14 @@
 //       two points released with velocities +V0/-V0 along x: their separation change follows
 //       -(2 V0 / OMEGA) sin(OMEGA t); the worst error over all records, relative to the
 //       amplitude, must be below TOL.
+//   kerf-check damped-oscillator FILE ID1 ID2 OMEGA V0 ETA DT TOL RATE_TOL
+//       the same pair under Verlet's Numerical Damping ETA at time step DT: the velocity loses the
+//       fraction ETA per step, i.e. viscous damping x'' + c x' + OMEGA^2 x = 0 with
+//       c = -ln(1 - ETA)/DT, so the separation change follows -(2 V0 / w_d) e^(-c t/2) sin(w_d t),
+//       w_d = sqrt(OMEGA^2 - c^2/4): the worst error over all records, relative to the initial
+//       amplitude 2 V0 / OMEGA, must be below TOL; and the decay rate measured from the envelope
+//       sqrt(s^2 + ((s' + c s/2)/w_d)^2) (s' from VelocityX) between the first and the last
+//       record must be within RATE_TOL (relative) of c.
 //   kerf-check energy FILE TOL
 //       Global_Kinetic_Energy + Global_Strain_Energy stays within TOL (relative) of its first value.
 //   kerf-check field FILE VARIABLE EXPECTED TOL [ID ... | block=B]
@@ -63,6 +71,45 @@ int oscillator(const ExodusData& d, int64_t id1, int64_t id2, double omega, doub
   std::printf("oscillator: worst error %.3e of the amplitude %.6e over %zu records (tolerance %.1e)\n", worst,
               amplitude, d.times.size(), tol);
   return worst <= tol ? 0 : 1;
+}
+
+int damped_oscillator(const ExodusData& d, int64_t id1, int64_t id2, double omega, double v0, double eta, double dt,
+                      double tol, double rate_tol) {
+  const Variable* ux = find(d.nodal, "DisplacementX");
+  const Variable* vx = find(d.nodal, "VelocityX");
+  long a = index_of(d.node_ids, id1), b = index_of(d.node_ids, id2);
+  if (!ux || !vx || a < 0 || b < 0 || d.times.size() < 2 || !(eta > 0 && eta < 1)) {
+    std::fprintf(stderr, "kerf-check: need DisplacementX, VelocityX, nodes %lld, %lld, two records, 0 < ETA < 1\n",
+                 (long long)id1, (long long)id2);
+    return 2;
+  }
+  const double c = -std::log1p(-eta) / dt;
+  if (!(c < 2 * omega)) {
+    std::fprintf(stderr, "kerf-check: c = %.6e 1/s is not below 2 OMEGA (not underdamped)\n", c);
+    return 2;
+  }
+  const double wd = std::sqrt(omega * omega - 0.25 * c * c);
+  const double amplitude = 2.0 * v0 / omega;
+  double worst = 0;
+  for (size_t s = 0; s < d.times.size(); ++s) {
+    const double separation = ux->values[s][b] - ux->values[s][a];
+    const double expected = -(2.0 * v0 / wd) * std::exp(-0.5 * c * d.times[s]) * std::sin(wd * d.times[s]);
+    worst = std::max(worst, std::fabs(separation - expected) / amplitude);
+  }
+  auto envelope = [&](size_t s) {
+    const double x = ux->values[s][b] - ux->values[s][a], v = vx->values[s][b] - vx->values[s][a];
+    const double q = (v + 0.5 * c * x) / wd;
+    return std::sqrt(x * x + q * q);
+  };
+  const size_t last = d.times.size() - 1;
+  const double measured = -2.0 * std::log(envelope(last) / envelope(0)) / (d.times[last] - d.times[0]);
+  const double rate_error = std::fabs(measured / c - 1.0);
+  std::printf("damped oscillator: c = %.6e 1/s (eta %.3e per step), amplitude %.6e -> %.6e at t = %.4e s; worst error "
+              "%.3e of the amplitude over %zu records (tolerance %.1e); decay rate from the envelope %.6e 1/s, "
+              "relative error %.3e (tolerance %.1e)\n",
+              c, eta, envelope(0), envelope(last), d.times[last], worst, d.times.size(), tol, measured, rate_error,
+              rate_tol);
+  return worst <= tol && rate_error <= rate_tol ? 0 : 1;
 }
 
 int energy(const ExodusData& d, double tol) {
@@ -179,7 +226,7 @@ int separated(const ExodusData& d, int64_t block_a, int64_t block_b, double gap)
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: kerf-check oscillator|energy|field|global|nodal-max|separated FILE ...\n");
+    std::fprintf(stderr, "usage: kerf-check oscillator|damped-oscillator|energy|field|global|nodal-max|separated FILE ...\n");
     return 2;
   }
   const std::string what = argv[1];
@@ -193,6 +240,9 @@ int main(int argc, char** argv) {
   if (what == "oscillator" && argc == 8)
     return oscillator(d, std::atoll(argv[3]), std::atoll(argv[4]), std::atof(argv[5]), std::atof(argv[6]),
                       std::atof(argv[7]));
+  if (what == "damped-oscillator" && argc == 11)
+    return damped_oscillator(d, std::atoll(argv[3]), std::atoll(argv[4]), std::atof(argv[5]), std::atof(argv[6]),
+                             std::atof(argv[7]), std::atof(argv[8]), std::atof(argv[9]), std::atof(argv[10]));
   if (what == "energy" && argc == 4) return energy(d, std::atof(argv[3]));
   if (what == "field" && argc >= 6) {
     std::vector<int64_t> ids;
