@@ -73,12 +73,17 @@ def zero_energy(runner, cfg):
 
 
 def cutting(runner, cfg):
+    """The cutting scene's forces at h = 0.10 mm: the coarse variant (the test suite's), and with the
+    full suite the fine one as well (dx = h/8), so the table shows the spacing's effect."""
     if not os.path.exists(CUTTING):
         return None
-    out = os.path.join(runner.tmp, "j_cutting")
-    rc, text, wall = _run([_python(), CUTTING, "--variant", "coarse", "--run", "--kerf", cfg.kerf, "--out", out],
-                          runner.tmp, cfg.timeout)
-    return {"rc": rc, "text": text.strip(), "wall_s": wall}
+    runs = []
+    for v in ("coarse",) if cfg.quick else ("coarse", "fine"):
+        out = os.path.join(runner.tmp, "j_cutting_" + v)
+        rc, text, wall = _run([_python(), CUTTING, "--variant", v, "--h", "0.10", "--run", "--kerf", cfg.kerf,
+                               "--out", out], runner.tmp, cfg.timeout)
+        runs.append({"variant": v, "rc": rc, "text": text.strip(), "wall_s": wall})
+    return runs
 
 
 def run(runner, cfg):

@@ -429,10 +429,10 @@ def section_j(res, outdir, cfg, files):
     L.append("- zero-energy modes (noisy free block: non-uniform deformation grows without stabilization, bounded "
              "with Wu Ren and Nonuniform Elastic): %s" % core_pass(z["rc"] == 0))
     L += ["", "```", z["text"], "```"]
-    c = res.get("cutting")
-    if c:
-        L += ["", "Orthogonal cutting (input_decks/orthogonal_cutting, coarse variant): exit %d, %.0f s" % (c["rc"], c["wall_s"]),
-              "", "```"] + [line for line in c["text"].splitlines() if re.search(r"F[cf]|force|chip|error|check", line, re.I)][-12:] + ["```"]
+    for c in res.get("cutting") or []:
+        L += ["", "Orthogonal cutting (input_decks/orthogonal_cutting, %s variant, h = 0.10 mm): exit %d, %.0f s"
+              % (c["variant"], c["rc"], c["wall_s"]), "", "```"] + \
+             [line for line in c["text"].splitlines() if re.search(r"F[cf]|force|chip|error|check", line, re.I)][-12:] + ["```"]
     return L
 
 

@@ -6,6 +6,9 @@
 //  - with `Fracture Energy` G_f: that sum only initiates damage; D then grows with the equivalent
 //    plastic displacement L d_eqps over u_f = 2 G_f / sigma_0 (johnson_cook_damage_kernels.hpp,
 //    evolve_damage), so a failing band dissipates G_f per unit area whatever the spacing.
+// A point at the Melting Temperature fails (`Fail At Melting`, the default): the Johnson-Cook flow
+// stress is zero there, so the point would carry pressure only, with nothing to resist its
+// zero-energy modes (the Wu Ren stiffness follows the tangent, zero too).
 // With Stress Degradation (the default) the point's stress is scaled by 1 - D / Critical Damage
 // on the way (continuum damage: it softens gradually instead of failing at full strength). A
 // point whose D reaches the Critical Damage fails: all its bonds break, so it is released
@@ -60,6 +63,10 @@ class JohnsonCookDamage : public DamageModel {
         .optional_bool("Stress Degradation", true,
                        "continuum damage: a damaged point's stress is scaled by 1 - D/Critical Damage, so it softens "
                        "on its way to failure (false: full strength until it fails)")
+        .optional_bool("Fail At Melting", true,
+                       "a point that reaches the Melting Temperature (when the deck gives one) fails: its "
+                       "Johnson-Cook flow stress is zero there, so it carries no shear and nothing resists its "
+                       "zero-energy modes")
         .optional_double("Fracture Energy", 0.0, "J/m^2",
                          "G_f of a fracture-energy damage evolution: the Johnson-Cook criterion then only initiates "
                          "damage, and D grows as L d_eqps sigma_0 / (2 G_f) (linear softening over the plastic "
@@ -80,6 +87,8 @@ class JohnsonCookDamage : public DamageModel {
                       "value " + format_number(p_.Tm) + " must exceed the Reference Temperature " + format_number(p_.T0));
     critical_ = get_double(p, "Critical Damage", path);
     degradation_ = get_bool(p, "Stress Degradation", path);
+    // (only against a melting temperature the deck gives: the default 1 K only closes T*)
+    fail_at_melting_ = get_bool(p, "Fail At Melting", path) && p.isParameter("Melting Temperature");
     fracture_energy_ = get_double(p, "Fracture Energy", path);
     length_ = get_double(p, "Characteristic Length", path);
     if (length_ > 0.0 && fracture_energy_ == 0.0)
@@ -130,6 +139,9 @@ class JohnsonCookDamage : public DamageModel {
       D[i] = std::min(next, critical_);
       seen[i] = eqps[i];
     }
+    if (fail_at_melting_ && T)
+      for (int i = b.begin; i < b.end; ++i)
+        if (T[i] >= p_.Tm) D[i] = critical_;
     if (degradation_) {
       double* degradation = f.get(field::stress_degradation);
       for (int i = b.begin; i < b.end; ++i) degradation[i] = 1.0 - D[i] / critical_;
@@ -141,6 +153,7 @@ class JohnsonCookDamage : public DamageModel {
   johnson_cook_damage::Parameters p_;
   double critical_ = 1.0;
   bool degradation_ = true;
+  bool fail_at_melting_ = true;
   double fracture_energy_ = 0.0;  // J/m^2; 0: no damage evolution
   double length_ = 0.0;           // m; 0: the cube root of each point's volume
   std::string path_;

@@ -80,6 +80,12 @@ DAMAGE = {  # Johnson-Cook failure strain, D1..D5 of REFERENCE.md
     "Reference Temperature": 300.0,
     "Melting Temperature": 1836.0,
 }
+# Fracture energy of the damage evolution (Kerf's `Fracture Energy`; docs/correspondence.md): not
+# in the reference, so taken from the plane-strain fracture toughness, G_f = (1 - nu^2) K_IC^2 / E,
+# with K_IC = 55 MPa m^0.5, the low end of the 55-75 MPa m^0.5 recalled for annealed Ti6Al4V
+# (an assumption; README.md, "Fracture energy", has the forces over that range).
+FRACTURE_TOUGHNESS = 55.0e6  # Pa m^0.5
+FRACTURE_ENERGY = (1.0 - NU ** 2) * FRACTURE_TOUGHNESS ** 2 / E  # 2.35e4 J/m^2
 FRICTION = 0.35
 
 # ---- the scene, in units of the uncut chip thickness h ---------------------------------------------
@@ -99,7 +105,7 @@ FORCE_SAMPLES = 500      # rows of the tool CSV over the run (a second, light ou
 STEADY_FROM = 0.5        # the steady part: tool travel from this fraction of the cut length on
 
 DEFAULTS = dict(speed=20.0, rake=0.0, clearance=7.0, edge_radius=0.035, friction=FRICTION, cut_length=8.0,
-                damage="johnson-cook", critical_damage=1.0, fracture_energy=0.0, contact=False)
+                damage="johnson-cook", critical_damage=1.0, fracture_energy=round(FRACTURE_ENERGY, -2), contact=False)
 CONTACT_RADIUS = 0.9     # --contact: Short Range Force radius / dx (pairs of failed points touch below it)
 CONTACT_SEARCH = 1.5     # --contact: search radius / dx
 
@@ -118,7 +124,7 @@ def tag_of(variant, h_mm, a):
         tag += "_" + a.damage.replace("-", "_")
     if a.critical_damage != DEFAULTS["critical_damage"]:
         tag += "_dc%g" % a.critical_damage
-    if a.fracture_energy != DEFAULTS["fracture_energy"]:
+    if a.damage == "johnson-cook" and a.fracture_energy != DEFAULTS["fracture_energy"]:
         tag += "_gf%g" % (a.fracture_energy / 1e3)
     if a.contact:
         tag += "_contact"
@@ -623,8 +629,9 @@ def main():
     a.add_argument("--critical-damage", type=float, default=DEFAULTS["critical_damage"],
                    help="Johnson-Cook damage at which a point fails (Kerf's Critical Damage, default 1)")
     a.add_argument("--fracture-energy", type=float, default=DEFAULTS["fracture_energy"],
-                   help="G_f (J/m^2) of the Johnson-Cook damage evolution (Kerf's Fracture Energy; 0: none, the point "
-                        "fails when the Johnson-Cook sum reaches the Critical Damage)")
+                   help="G_f (J/m^2) of the Johnson-Cook damage evolution (Kerf's Fracture Energy; default %g, from "
+                        "K_IC = 55 MPa m^0.5; 0: none, the point fails when the Johnson-Cook sum reaches the Critical "
+                        "Damage)" % DEFAULTS["fracture_energy"])
     a.add_argument("--contact", action="store_true",
                    help="add Short Range Force contact (Broken Bonds: Touch) so that failed points still repel")
     a.add_argument("--run", action="store_true", help="run kerf and post-process")
