@@ -3,7 +3,7 @@
 force history (Kerf's lcm_Disc.csv) to mean normal and rolling forces over the steady part of the
 cut, and plots them against penetration beside the CSM-model band of ../../../shared/REFERENCE.md.
 
-  /usr/bin/python3 lcm.py [--variant tiny|coarse|medium|full] [--pen 3 4 6 7] [--speed 10]
+  /usr/bin/python3 lcm.py [--variant tiny|coarse|medium|full|narrow-coarse|narrow-medium|narrow-full] [--pen 3 4 6 7] [--speed 10]
                  [--kerf build/kerf] [--np 1] [--out results/coarse]
                  [--damage tension|tension-compression|none] [--no-plot | --plot-only]
 
@@ -24,6 +24,11 @@ VARIANTS = {
     "coarse": dict(dx=0.010, lx=0.20, ly=0.20, lz=0.08, outfreq=200),
     "medium": dict(dx=0.0075, lx=0.30, ly=0.24, lz=0.09, outfreq=300),
     "full": dict(dx=0.005, lx=0.40, ly=0.40, lz=0.15, outfreq=500),
+    # A narrower, shallower, shorter block (0.20 x 0.12 x 0.06 m) for the convergence study at
+    # fixed delta/dx: the paper's spacing at 1/16 of its points (README, "Convergence").
+    "narrow-coarse": dict(dx=0.010, lx=0.20, ly=0.12, lz=0.06, outfreq=200),
+    "narrow-medium": dict(dx=0.0075, lx=0.21, ly=0.12, lz=0.06, outfreq=300),
+    "narrow-full": dict(dx=0.005, lx=0.20, ly=0.12, lz=0.06, outfreq=500),
 }
 # CSM model (Rostami), REFERENCE.md: mean normal force (kN) for tip widths 12.7 and 19 mm.
 CSM = {3: (121, 170), 4: (133, 187), 6: (152, 213), 7: (160, 224)}
@@ -38,7 +43,17 @@ DAMAGE = {
 }
 
 
-def deck(variant, pen_mm, speed, damage):
+PAPER_HORIZON = 0.016  # m: the paper's delta, at which its critical stretch 0.0022 was calibrated
+
+
+def energy_scaled_stretch(s_c, horizon):
+    """The critical stretch that keeps the paper's fracture energy at another horizon: for a
+    critical-stretch solid G_0 is proportional to s_c^2 delta (Silling & Askari 2005), so
+    s_c(delta) = s_c sqrt(delta_paper / delta)."""
+    return s_c * math.sqrt(PAPER_HORIZON / horizon)
+
+
+def deck(variant, pen_mm, speed, damage, scaling="fixed"):
     v = VARIANTS[variant]
     dx = v["dx"]
     p = pen_mm / 1000.0
@@ -55,6 +70,10 @@ def deck(variant, pen_mm, speed, damage):
         "PEN": repr(p), "SPEED": repr(speed), "X0": repr(x0), "FINAL": repr(travel / speed),
         "KPEN": "%.3e" % (10 * 29.8e9 / dx ** 2), "OUTFREQ": str(v["outfreq"]),
     }
+    if scaling == "energy" and DAMAGE[damage]:
+        for s_c in ("0.0022", "0.01"):
+            scaled = energy_scaled_stretch(float(s_c), 3.2 * dx)
+            subs["DAMAGE\n"] = subs["DAMAGE\n"].replace("Stretch: %s\n" % s_c, "Stretch: %.6g\n" % scaled)
     if DAMAGE[damage] is None:
         text = text.replace("  Damage Models:\nDAMAGE", "").replace('      Damage Model: "Rock Failure"\n', "")
         del subs["DAMAGE\n"]
@@ -87,6 +106,9 @@ def main():
     a.add_argument("--kerf", default=os.path.join(HERE, "..", "..", "build", "kerf"))
     a.add_argument("--np", type=int, default=1)
     a.add_argument("--damage", default="tension", choices=sorted(DAMAGE))
+    a.add_argument("--stretch-scaling", default="fixed", choices=["fixed", "energy"],
+                   help="fixed: the paper's critical stretch at every spacing; energy: scaled with the horizon so "
+                        "that the fracture energy stays the paper's (s_c sqrt(16 mm / delta))")
     a.add_argument("--out", default=None)
     a.add_argument("--no-plot", action="store_true")
     a.add_argument("--plot-only", action="store_true", help="plot OUT/sweep.csv and the runs' histories again")
@@ -105,7 +127,7 @@ def main():
     for pen in args.pen:
         run = os.path.join(out, "p%g" % pen)
         os.makedirs(run, exist_ok=True)
-        text, x0, travel = deck(args.variant, pen, args.speed, args.damage)
+        text, x0, travel = deck(args.variant, pen, args.speed, args.damage, args.stretch_scaling)
         open(os.path.join(run, "lcm.yaml"), "w").write(text)
         cmd = [os.path.abspath(args.kerf), "lcm.yaml", "--quiet"]
         if args.np > 1:
@@ -120,10 +142,12 @@ def main():
         s = steady(rows, x0, travel, args.speed, v["lx"])
         n_mean, n_std = stats([float(x["normal"]) / 1000 for x in s])
         r_mean, r_std = stats([float(x["rolling"]) / 1000 for x in s])
-        side, _ = stats([float(x["side"]) / 1000 for x in s])
+        # The side force's median: fragments thrown against the disc's flank give single samples
+        # of several MN that would swamp a mean of a force that is zero by symmetry.
+        side = sorted(float(x["side"]) / 1000 for x in s)[len(s) // 2]
         results.append(dict(penetration_mm=pen, normal_kN=n_mean, normal_std_kN=n_std, rolling_kN=r_mean,
                             rolling_std_kN=r_std, side_kN=side, samples=len(s), wall_s=round(wall, 1)))
-        print("p = %g mm: normal %.1f +- %.1f kN, rolling %.2f +- %.2f kN, side %.2f kN (%d samples, %.0f s)"
+        print("p = %g mm: normal %.1f +- %.1f kN, rolling %.2f +- %.2f kN, side (median) %.2f kN (%d samples, %.0f s)"
               % (pen, n_mean, n_std, r_mean, r_std, side, len(s), wall), flush=True)
     with open(os.path.join(out, "sweep.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(results[0]))
