@@ -14,6 +14,12 @@ namespace kerf {
 namespace cf = correspondence_field;
 
 namespace {
+// A point whose rate of deformation over one step, |d| dt, exceeds this is released, as one with
+// det F <= 0 is: a strain increment of order one in a single step (normal steps take 1e-4) means
+// its F no longer describes its neighborhood (a neighborhood losing bonds makes F jump). In the
+// fine cutting run at K_IC 65 one rake-face point's own force went from 3e14 to 2.5e18 N/m^3 in
+// two steps and blew the run up; released, it is a free particle (input_decks/orthogonal_cutting).
+constexpr double kMaximumStrainIncrement = 0.5;
 const char* kAutomatic = "Automatic";
 const char* kNone = "None";
 const char* kHourglass = "Littlewood Hourglass";
@@ -162,7 +168,8 @@ void CorrespondenceMaterial::compute_force(const BlockContext& b) {
   for (int i = b.begin; i < b.end; ++i) {
     const size_t o = 9 * static_cast<size_t>(i);
     if (correspondence::is_released(k_inverse + o) ||
-        !correspondence::rotation_update(F + o, F_dot + o, V_n + o, R_n + o, dt, V + o, R + o, d + o)) {
+        !correspondence::rotation_update(F + o, F_dot + o, V_n + o, R_n + o, dt, V + o, R + o, d + o) ||
+        dt * std::sqrt(mat3::contract(d + o, d + o)) > kMaximumStrainIncrement) {
       std::copy(V_n + o, V_n + o + 9, V + o);
       std::copy(R_n + o, R_n + o + 9, R + o);
       std::fill(d + o, d + o + 9, 0.0);
