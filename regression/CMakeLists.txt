@@ -220,7 +220,7 @@ set_tests_properties(regression.taylor_bar.coarse PROPERTIES LABELS "regression;
 # Orthogonal cutting (issue 6), coarse variant: the reference Johnson-Cook flow and failure
 # constants with the fracture-energy damage evolution (G_f from K_IC, an assumption stated in
 # input_decks/orthogonal_cutting/README.md): the whole cut runs (no blow-up), the force history is
-# finite and the steady cutting force is within 20% of the measurement (coarse: +2.3%).
+# finite and the steady cutting force is within 20% of the measurement (coarse: +2.7%).
 add_test(NAME regression.orthogonal_cutting.coarse
          COMMAND bash -c "py=python3; [ -x /usr/bin/python3 ] && py=/usr/bin/python3; \"$py\" '${CMAKE_SOURCE_DIR}/input_decks/orthogonal_cutting/cutting.py' --variant coarse --h 0.10 --run --check 0.2 --kerf '$<TARGET_FILE:kerf>' --out '${CMAKE_CURRENT_BINARY_DIR}/runs/orthogonal_cutting/coarse'")
 set_tests_properties(regression.orthogonal_cutting.coarse PROPERTIES LABELS "regression;correspondence" TIMEOUT 900)
