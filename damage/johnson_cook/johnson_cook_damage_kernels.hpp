@@ -3,6 +3,8 @@
 //   eps_f = [D1 + D2 exp(D3 sigma*)] [1 + D4 ln(rate*)] [1 + D5 T*],
 // sigma* = mean stress / von Mises stress (triaxiality), rate* = eqps rate / reference rate (its
 // logarithm counted above 1 only), T* the homologous temperature; damage D = sum d_eqps / eps_f.
+#include "core/mat3.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -25,19 +27,15 @@ inline double failure_strain(const Parameters& p, double triaxiality, double rat
 
 // Von Mises stress of a Cauchy stress (9 values, row-major).
 inline double von_mises(const double* sigma) {
-  const double p = (sigma[0] + sigma[4] + sigma[8]) / 3.0;
-  double s2 = 0.0;
-  for (int k = 0; k < 9; ++k) {
-    const double s = sigma[k] - (k % 4 == 0 ? p : 0.0);
-    s2 += s * s;
-  }
-  return std::sqrt(1.5 * s2);
+  double s[9];
+  mat3::deviator(sigma, s);
+  return std::sqrt(1.5 * mat3::contract(s, s));
 }
 
 // Triaxiality of a Cauchy stress: (tr sigma / 3) / von Mises; 0 when the deviator vanishes.
 inline double triaxiality(const double* sigma) {
   const double q = von_mises(sigma);
-  return q > 0.0 ? (sigma[0] + sigma[4] + sigma[8]) / 3.0 / q : 0.0;
+  return q > 0.0 ? mat3::trace(sigma) / 3.0 / q : 0.0;
 }
 
 // One point's damage after a plastic strain increment d_eqps, with a fracture-energy damage

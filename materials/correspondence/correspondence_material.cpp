@@ -222,7 +222,7 @@ void CorrespondenceMaterial::compute_force(const BlockContext& b) {
   if (released_count > 2 * warned_released_) {  // first time, then each doubling: a few lines, not one per step
     std::fprintf(stderr,
                  "warning: %s: %lld points carry no correspondence force (too few surviving bonds for an invertible "
-                 "shape tensor, or det F <= 0)\n",
+                 "shape tensor, det F <= 0, or a strain increment over 0.5 in one step)\n",
                  path_.c_str(), released_count);
     warned_released_ = released_count;
   }
