@@ -15,6 +15,10 @@ steps over 1 s. Prints kerf's QuasiStatic summary and the wall time.
     bench/qs_bench.py --growth 10 13 16 --steps 1 --tangent Assembled --preconditioner MueLu \
         --out bench/results/qs_growth_muelu # the same with MueLu on the assembled tangent
                                             # (assembly and solve times apart)
+    bench/qs_bench.py --growth 10 16 22 30 38 46 --steps 1 --preconditioner MueLu \
+        --out bench/results/qs_growth_multigrid # MueLu on the matrix-free tangent (bond springs)
+    bench/qs_bench.py --growth 10 16 --steps 1 --preconditioner MueLu --max-iteration-slope 0.15
+                                            # the suite's check: CG iterations bounded
     bench/qs_bench.py --dynamic-relaxation 10 13 16 --out bench/results/dynamic_relaxation
                                             # cubes held at the final pull: QuasiStatic against
                                             # damped Verlet (Numerical Damping) run until its
@@ -165,10 +169,11 @@ PRECONDITIONERS = {
     ("Matrix-Free", "Jacobi"): "the 3 x 3 block-Jacobi preconditioner",
     ("Assembled", "Jacobi"): "Ifpack2's point Jacobi",
     ("Assembled", "MueLu"): "MueLu (smoothed aggregation, through Stratimikos)",
+    ("Matrix-Free", "MueLu"): "MueLu (smoothed aggregation with rigid-body modes) on the bonds' spring stiffness",
 }
 
 
-def growth(kerf, sizes, steps, tangent, np_, out, preconditioner="Jacobi"):
+def growth(kerf, sizes, steps, tangent, np_, out, preconditioner="Jacobi", max_iteration_slope=None):
     rows = []
     for n in sizes:
         rc, wall, _, fig = run_case(kerf, (n, n, n), steps, tangent, np_, preconditioner)
@@ -211,8 +216,20 @@ def growth(kerf, sizes, steps, tangent, np_, out, preconditioner="Jacobi"):
                 f.write("%d,%d,%d,%s,%s,%s,%s,%s,%.3f\n" % (
                     r["n"], r["points"], r["rc"], r.get("stepping_s", ""), r.get("assembly_s", ""), r.get("solve_s", ""),
                     r.get("newton", ""), r.get("linear", ""), r["wall_s"]))
+    if len(good) >= 2:
+        for r in good:
+            r["per_newton"] = r["linear"] / r["newton"]
+        text.append("- slope of log(linear iterations per Newton iteration) against log(points): **%.2f**" % slope("per_newton"))
     print("\n".join(text))
-    return 0 if len(good) == len(rows) else 1
+    if len(good) != len(rows):
+        return 1
+    if max_iteration_slope is not None:
+        # Iteration counts are deterministic (unlike times): the check a test can make.
+        if len(good) < 2 or not slope("per_newton") <= max_iteration_slope:
+            print("FAILED: linear iterations per Newton iteration grow faster than N^%.2f" % max_iteration_slope)
+            return 1
+        print("PASSED: linear iterations per Newton iteration grow as N^%.2f (at most N^%.2f)" % (slope("per_newton"), max_iteration_slope))
+    return 0
 
 
 # --- Explicit dynamic relaxation against QuasiStatic ------------------------------------------------
@@ -407,10 +424,12 @@ def main():
     ap.add_argument("--steps", type=int, default=4)
     ap.add_argument("--tangent", choices=["Matrix-Free", "Assembled"], default="Matrix-Free")
     ap.add_argument("--preconditioner", choices=["Jacobi", "MueLu"], default="Jacobi",
-                    help="Kerf Preconditioner (MueLu needs --tangent Assembled)")
+                    help="Kerf Preconditioner")
     ap.add_argument("--np", type=int, default=1)
     ap.add_argument("--growth", nargs="+", type=int, metavar="N", help="cubes of N^3 points: the cost growth study")
     ap.add_argument("--out", default=None, help="with --growth or --dynamic-relaxation: folder for summary.md and CSV")
+    ap.add_argument("--max-iteration-slope", type=float, default=None, metavar="S",
+                    help="with --growth: exit 1 unless the linear iterations per Newton iteration grow at most as N^S")
     ap.add_argument("--dynamic-relaxation", nargs="+", type=int, metavar="N",
                     help="cubes of N^3 points: QuasiStatic against explicit dynamic relaxation to the same residual")
     ap.add_argument("--damping-factors", nargs="+", type=float, default=[1.0], metavar="F",
@@ -420,7 +439,8 @@ def main():
     if args.dynamic_relaxation:
         return dynamic_relaxation(kerf, args.dynamic_relaxation, args.np, args.out, args.damping_factors)
     if args.growth:
-        return growth(kerf, args.growth, args.steps, args.tangent, args.np, args.out, args.preconditioner)
+        return growth(kerf, args.growth, args.steps, args.tangent, args.np, args.out, args.preconditioner,
+                      args.max_iteration_slope)
     rc, wall, lines, _ = run_case(kerf, args.size, args.steps, args.tangent, args.np, args.preconditioner)
     for line in lines:
         print(line)

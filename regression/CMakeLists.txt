@@ -210,6 +210,12 @@ add_test(NAME regression.correspondence.local_gradient
                  ${CMAKE_CURRENT_BINARY_DIR}/runs/correspondence/local_gradient)
 set_tests_properties(regression.correspondence.local_gradient PROPERTIES LABELS "regression;correspondence" TIMEOUT 600)
 
+# Multigrid on the matrix-free tangent (issue 4): CG iterations per Newton iteration bounded as
+# the cube grows from 1,000 to 4,096 points (MueLu on the bond springs: N^0.05; Jacobi: N^0.33).
+add_test(NAME regression.quasi_static.multigrid_iterations_bounded
+         COMMAND bash -c "py=python3; [ -x /usr/bin/python3 ] && py=/usr/bin/python3; KERF='$<TARGET_FILE:kerf>' \"$py\" '${CMAKE_SOURCE_DIR}/bench/qs_bench.py' --growth 10 16 --steps 1 --preconditioner MueLu --max-iteration-slope 0.15")
+set_tests_properties(regression.quasi_static.multigrid_iterations_bounded PROPERTIES LABELS "regression" TIMEOUT 300)
+
 # Taylor bar (issue 6), coarse variant: 42CrMo4 Johnson-Cook bar at 287 m/s on a rigid wall,
 # final length within 3% and face diameter within 10% of the reference FEM, and stable (the fine
 # variant, within 2% and 5%, is a benchmark: input_decks/taylor_bar/README.md).

@@ -160,10 +160,12 @@ TEST(QuasiStatic, AStepThatCannotConvergeStopsWithTheLastConvergedStepKept) {
 }
 
 // The assembled stiffness (with ILU(0), Jacobi or MueLu through Stratimikos), the matrix-free one
-// and finite differences of the force give the same answer.
+// (with block Jacobi or MueLu on its bond springs) and finite differences of the force give the
+// same answer.
 TEST(QuasiStatic, AssembledMatrixFreeAndFiniteDifferenceTangentsAgree) {
   std::vector<std::vector<double>> results;
-  for (const char* choice : {"", "Assembled|RILUK", "Assembled|Jacobi", "Finite Difference|Jacobi", "Assembled|MueLu"}) {
+  for (const char* choice : {"", "Assembled|RILUK", "Assembled|Jacobi", "Finite Difference|Jacobi", "Assembled|MueLu",
+                             "Matrix-Free|MueLu"}) {
     TempDir dir;
     std::string deck = replace_once(kDeck, "TOLERANCE", "1.0e-3");
     const std::string c = choice;
@@ -226,8 +228,10 @@ TEST(QuasiStatic, BadListsAreDeckErrors) {
       {"<Parameter name=\"Maximum Solver Iterations\" type=\"int\" value=\"3\"/>",
        "<Parameter name=\"Maximum Solver Iterations\" type=\"int\" value=\"3\"/><Parameter name=\"Kerf Preconditioner\" type=\"string\" value=\"RILUK\"/>",
        "Solver/QuasiStatic/Kerf Preconditioner: RILUK needs the assembled tangent"},
-      {kIterations, kIterations "<Parameter name=\"Kerf Preconditioner\" type=\"string\" value=\"MueLu\"/>",
-       "Solver/QuasiStatic/Kerf Preconditioner: MueLu needs the assembled tangent"},
+      {kIterations,
+       kIterations "<Parameter name=\"Kerf Preconditioner\" type=\"string\" value=\"MueLu\"/>"
+                   "<Parameter name=\"Kerf Tangent\" type=\"string\" value=\"Finite Difference\"/>",
+       "Solver/QuasiStatic/Kerf Preconditioner: MueLu needs the analytic tangent"},
       {kIterations, kIterations "<ParameterList name=\"Stratimikos\"/>",
        "Solver/QuasiStatic/Stratimikos: a Stratimikos list needs the assembled tangent"},
       {kIterations, kAssembledThen "<Parameter name=\"Kerf Preconditioner\" type=\"string\" value=\"RILUK\"/><ParameterList name=\"Stratimikos\"/>",

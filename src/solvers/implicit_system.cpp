@@ -16,6 +16,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <sstream>
 
 namespace kerf {
@@ -153,6 +155,97 @@ std::vector<std::vector<int>> point_sparsity(const Scene& s) {
   return rows;
 }
 
+// Which bonds of the owned points the bond-stiffness matrix (matrix-free MueLu) keeps: those no
+// longer than 0.875 (h_i + h_j), h a point's shortest bond (on a cubic lattice: the 26 nearest
+// neighbors, whatever the horizon). Multigrid aggregates a point with its matrix neighbors: on
+// the full horizon (about 100 neighbors at delta = 3 dx) the aggregates held 128 points, the
+// coarsening was too fast to be effective, and on a 24^3 cube CG broke down (non-positive
+// curvature). The short stencil is as equivalent to the tangent, with constants independent of
+// the number of points (both scale with dx at a fixed delta / dx), and its V-cycle is cheaper.
+std::vector<char> short_bonds(const Scene& s) {
+  const int* off = s.dec.bonds.offsets.data();
+  const int* nbr = s.dec.bonds.neighbors.data();
+  const double* x = s.fields.get(field::coordinates);
+  auto length = [&](int i, int j) { return std::hypot(x[3 * j] - x[3 * i], x[3 * j + 1] - x[3 * i + 1], x[3 * j + 2] - x[3 * i + 2]); };
+  std::vector<double> shortest(s.dec.num_local, 0.0);
+  for (int i = 0; i < s.dec.num_owned; ++i) {
+    double h = std::numeric_limits<double>::infinity();
+    for (int b = off[i]; b < off[i + 1]; ++b) h = std::min(h, length(i, nbr[b]));
+    shortest[i] = std::isfinite(h) ? h : 0.0;
+  }
+  if (s.halo) s.halo->import(shortest.data(), 1);
+  std::vector<char> keep(off[s.dec.num_owned], 0);
+  for (int i = 0; i < s.dec.num_owned; ++i)
+    for (int b = off[i]; b < off[i + 1]; ++b) keep[b] = length(i, nbr[b]) <= 0.875 * (shortest[i] + shortest[nbr[b]]);
+  return keep;
+}
+
+// The sparsity of the bond-stiffness matrix: each owned point with itself and the neighbors of
+// its kept bonds; ghosts' rows are empty (each rank sums the bonds of its own points).
+std::vector<std::vector<int>> bond_sparsity(const Scene& s, const std::vector<char>& kept) {
+  const int* off = s.dec.bonds.offsets.data();
+  const int* nbr = s.dec.bonds.neighbors.data();
+  std::vector<std::vector<int>> rows(s.dec.num_local);
+  for (int i = 0; i < s.dec.num_owned; ++i) {
+    rows[i].push_back(i);
+    for (int b = off[i]; b < off[i + 1]; ++b)
+      if (kept[b]) rows[i].push_back(nbr[b]);
+    std::sort(rows[i].begin(), rows[i].end());
+    rows[i].erase(std::unique(rows[i].begin(), rows[i].end()), rows[i].end());
+  }
+  return rows;
+}
+
+// The matrix MueLu preconditions the matrix-free tangent with (it needs entries; the exact
+// tangent's O(neighbors^2) per point is what matrix-free avoids): every kept, unbroken bond as a
+// central spring along its current direction e, K_ij = -k_ij e e^T and K_ii = sum_j k_ij e e^T,
+// with k_ij = sqrt(c_i c_j) (1 - bond damage) V_i V_j / |xi|. c_i makes the trace of point i's
+// diagonal block the material tangent's (`material_diagonal`: d f/d y, 9 per local point, owned
+// ones summed), so stiffer blocks stay stiffer. Like the tangent it scales with dx at a fixed
+// delta / dx, so the two are spectrally equivalent with constants that do not depend on the
+// number of points, which is what keeps multigrid's iteration count bounded; it is symmetric,
+// and rigid motions are its null space. O(bonds) per assembly.
+void add_bond_stiffness(Scene& s, const std::vector<char>& kept, const double* material_diagonal, PointBlocks& out) {
+  const int nl = s.dec.num_local, no = s.dec.num_owned;
+  const int* off = s.dec.bonds.offsets.data();
+  const int* nbr = s.dec.bonds.neighbors.data();
+  const double* x = s.fields.get(field::coordinates);
+  const double* y = s.fields.get(field::current_position);
+  const double* vol = s.fields.get(field::volume);
+  const float* damage = s.fields.has_bond_field(field::bond_damage) ? s.fields.bond(field::bond_damage) : nullptr;
+  auto spring = [&](int i, int b) {
+    const int j = nbr[b];
+    const double intact = damage ? 1.0 - static_cast<double>(damage[b]) : 1.0;
+    return kept[b] ? intact * vol[i] * vol[j] / std::hypot(x[3 * j] - x[3 * i], x[3 * j + 1] - x[3 * i + 1], x[3 * j + 2] - x[3 * i + 2]) : 0.0;
+  };
+  std::vector<double> scale(nl, 0.0);
+  for (int i = 0; i < no; ++i) {
+    double springs = 0.0;
+    for (int b = off[i]; b < off[i + 1]; ++b) springs += spring(i, b);
+    const double trace = -vol[i] * mat3::trace(material_diagonal + 9 * i);
+    scale[i] = springs > 0.0 && trace > 0.0 ? trace / springs : 0.0;
+  }
+  if (s.halo) s.halo->import(scale.data(), 1);
+  std::fill(out.values.begin(), out.values.end(), 0.0);
+  for (int i = 0; i < no; ++i) {
+    double* diag = out.block(i, i);
+    for (int b = off[i]; b < off[i + 1]; ++b) {
+      const int j = nbr[b];
+      const double k = std::sqrt(scale[i] * scale[j]) * spring(i, b);
+      double e[3] = {y[3 * j] - y[3 * i], y[3 * j + 1] - y[3 * i + 1], y[3 * j + 2] - y[3 * i + 2]};
+      const double length = std::hypot(e[0], e[1], e[2]);
+      if (!(k > 0.0) || !(length > 0.0)) continue;
+      for (double& c : e) c /= length;
+      double* pair = out.block(i, j);
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) diag[3 * r + c] += k * e[r] * e[c], pair[3 * r + c] -= k * e[r] * e[c];
+    }
+    // A point without a bond that carries force: a unit diagonal keeps the matrix regular.
+    if (!(mat3::trace(diag) > 0.0))
+      for (int r = 0; r < 3; ++r) diag[4 * r] = 1.0;
+  }
+}
+
 }  // namespace
 
 struct ImplicitSystem::Impl {
@@ -175,7 +268,16 @@ struct ImplicitSystem::Impl {
   bool analytic_diagonal = true;      // every material gives its diagonal blocks (the preconditioner)
   // Assembled, with "MueLu" or "Stratimikos": the solver of that list.
   std::unique_ptr<StratimikosSolver> stratimikos;
-  std::unique_ptr<PointBlocks> blocks;  // assembled: the tangent's point blocks before the matrix
+  // `matrix` and `blocks` hold the assembled tangent, or, matrix-free with "MueLu", the
+  // bond-stiffness matrix MueLu is built on (add_bond_stiffness); `multigrid` is that
+  // hierarchy, updated at the first solve after each assemble().
+  std::unique_ptr<PointBlocks> blocks;
+  RigidBodyMultigrid multigrid;
+  bool multigrid_stale = true;
+  bool bond_stiffness = false;
+  std::vector<char> kept_bonds;  // with bond_stiffness: short_bonds()
+  std::vector<double> built_trace;     // per owned point: its diagonal block's trace at the last build
+  std::vector<char> built_prescribed;  // 3 per owned point: the prescribed DOFs then
 };
 
 namespace {
@@ -265,15 +367,61 @@ int max_iterations(const ImplicitSystem::Impl& m) {
   return m.options.max_iterations > 0 ? m.options.max_iterations : static_cast<int>(std::min<long long>(rows, 1 << 30));
 }
 
+// Whether the bond-stiffness matrix (and so MueLu's hierarchy) is to be rebuilt at this
+// assemble(): the first time, when the prescribed DOFs changed, or when a point's diagonal block
+// (trace, mass term included) moved by more than 5 % since the last build, on any rank. A
+// hierarchy a little out of date is still a good preconditioner (CG runs on the exact tangent),
+// and its setup costs several CG iterations: Newton iterations of a load step, and load steps of
+// an elastic run, reuse it. (MueLu 13.2's own reuse of aggregates, "reuse: type" RP or tP, fails
+// on this matrix: "Trying to insert a new entry into a static graph".)
+bool bond_stiffness_changed(ImplicitSystem::Impl& m, Scene& s, const double* material_diagonal, const char* prescribed,
+                            const double* diagonal) {
+  const int n = m.num_owned;
+  const double* vol = s.fields.get(field::volume);
+  std::vector<double> trace(n);
+  for (int i = 0; i < n; ++i) {
+    trace[i] = -vol[i] * mat3::trace(material_diagonal + 9 * i);
+    if (diagonal) trace[i] += diagonal[3 * i] + diagonal[3 * i + 1] + diagonal[3 * i + 2];
+  }
+  int changed = m.built_trace.size() != trace.size() || !std::equal(prescribed, prescribed + 3 * n, m.built_prescribed.begin());
+  for (int i = 0; i < n && !changed; ++i)
+    changed = std::abs(trace[i] - m.built_trace[i]) > 0.05 * std::abs(m.built_trace[i]);
+  int any = 0;
+  MPI_Allreduce(&changed, &any, 1, MPI_INT, MPI_MAX, s.comm);
+  if (any) {
+    m.built_trace = std::move(trace);
+    m.built_prescribed.assign(prescribed, prescribed + 3 * n);
+  }
+  return any != 0;
+}
+
+// (Re)builds the matrix-free form's MueLu hierarchy on the bond-stiffness matrix; the ranks agree
+// on a failure (MueLu's setup may throw on one rank only) before the solve's collectives.
+void update_multigrid(ImplicitSystem::Impl& m) {
+  std::string failure;
+  try {
+    m.multigrid.update(m.matrix, m.scene->fields.get(field::current_position));
+  } catch (const std::exception& e) {
+    failure = e.what();
+  }
+  int mine = failure.empty() ? 0 : 1, any = 0;
+  MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, m.scene->comm);
+  if (any) throw std::runtime_error(failure.empty() ? "MueLu failed on another rank" : failure);
+  m.multigrid_stale = false;
+}
+
 LinearSolveResult solve_with(ImplicitSystem::Impl& m, const std::string& preconditioner, double tolerance,
                              const Teuchos::RCP<MV>& b, const Teuchos::RCP<MV>& sol) {
-  if (preconditioner == "MueLu" || preconditioner == "Stratimikos")
+  if (!m.options.matrix_free && (preconditioner == "MueLu" || preconditioner == "Stratimikos"))
     return m.stratimikos->solve(m.matrix, *b, *sol, tolerance, max_iterations(m));
   Teuchos::RCP<const OP> op = m.options.matrix_free ? Teuchos::RCP<const OP>(Teuchos::rcp(new TangentOperator(m)))
                                                     : Teuchos::RCP<const OP>(m.matrix);
   auto problem = Teuchos::rcp(new Belos::LinearProblem<double, MV, OP>(op, sol, b));
   Teuchos::RCP<Ifpack2::Preconditioner<double, int, long long>> prec;
-  if (m.options.matrix_free) {
+  if (m.options.matrix_free && preconditioner == "MueLu") {
+    if (m.multigrid_stale) update_multigrid(m);
+    problem->setLeftPrec(m.multigrid.preconditioner());
+  } else if (m.options.matrix_free) {
     if (preconditioner != "None") problem->setLeftPrec(Teuchos::rcp(new BlockJacobi(m)));
   } else if (preconditioner != "None") {
     Teuchos::ParameterList pp;
@@ -337,8 +485,11 @@ ImplicitSystem::ImplicitSystem(Scene& s, const LinearSolverOptions& options) : i
   m.scene = &s;
   if (m.options.finite_difference) m.options.matrix_free = true;
   if (m.options.matrix_free) {
-    if (m.options.preconditioner == "RILUK" || m.options.preconditioner == "MueLu" || m.options.preconditioner == "Stratimikos")
+    if (m.options.preconditioner == "RILUK" || m.options.preconditioner == "Stratimikos")
       throw RunError("the " + m.options.preconditioner + " preconditioner needs the assembled tangent ('Kerf Tangent' = 'Assembled')");
+    if (m.options.preconditioner == "MueLu" && m.options.finite_difference)
+      throw RunError("the MueLu preconditioner of the matrix-free tangent needs every material's analytic tangent "
+                     "(its bond stiffness is scaled by their diagonal blocks)");
     m.fixed.assign(3 * static_cast<size_t>(m.num_owned), 0);
     m.mass.assign(3 * static_cast<size_t>(m.num_owned), 0.0);
     m.block_inverse.assign(9 * static_cast<size_t>(m.num_owned), 0.0);
@@ -346,12 +497,14 @@ ImplicitSystem::ImplicitSystem(Scene& s, const LinearSolverOptions& options) : i
     m.out.assign(3 * static_cast<size_t>(s.dec.num_local), 0.0);
     m.y0.assign(3 * static_cast<size_t>(m.num_owned), 0.0);
     m.f0.assign(3 * static_cast<size_t>(m.num_owned), 0.0);
-    return;
+    m.bond_stiffness = m.options.preconditioner == "MueLu";
+    if (!m.bond_stiffness) return;
   }
 
   // Rows of ghost points go to their owners: an owned row is allocated for the sum of what every
   // rank holds for it (an upper bound of their union; the unused room is freed at fillComplete).
-  const auto rows = point_sparsity(s);
+  if (m.bond_stiffness) m.kept_bonds = short_bonds(s);
+  const auto rows = m.bond_stiffness ? bond_sparsity(s, m.kept_bonds) : point_sparsity(s);
   std::vector<double> count(s.dec.num_local);
   for (int a = 0; a < s.dec.num_local; ++a) count[a] = static_cast<double>(rows[a].size());
   if (s.halo) s.halo->sum_into_owners(count.data(), 1);
@@ -376,6 +529,7 @@ ImplicitSystem::ImplicitSystem(Scene& s, const LinearSolverOptions& options) : i
   m.col_lid.resize(3 * static_cast<size_t>(s.dec.num_local));
   for (int a = 0; a < s.dec.num_local; ++a)
     for (int d = 0; d < 3; ++d) m.col_lid[3 * a + d] = col_map->getLocalElement(3 * m.point_gid[a] + d);
+  if (m.bond_stiffness) return;
   if (m.options.preconditioner == "MueLu")
     m.stratimikos = std::make_unique<StratimikosSolver>(stratimikos_muelu_list(m.options.method, global_rows()));
   else if (m.options.preconditioner == "Stratimikos")
@@ -421,15 +575,19 @@ void ImplicitSystem::assemble(Scene& s, const char* prescribed, const double* di
         for (int r = 0; r < 3; ++r) m.block_inverse[9 * i + 4 * r] = 1.0;
       }
     }
-    return;
+    if (!m.bond_stiffness || !bond_stiffness_changed(m, s, blocks.data(), prescribed, diagonal)) return;
+    add_bond_stiffness(s, m.kept_bonds, blocks.data(), *m.blocks);
+    m.multigrid_stale = true;
   }
   std::fill(m.prescribed.begin(), m.prescribed.end(), 0.0);
   for (int k = 0; k < 3 * m.num_owned; ++k) m.prescribed[k] = prescribed[k] ? 1.0 : 0.0;
   if (s.halo) s.halo->import(m.prescribed.data(), 3);
-  // Positions of ghosts (and any halo state of the models) as the last force evaluation left them.
-  std::fill(m.blocks->values.begin(), m.blocks->values.end(), 0.0);
-  BlockSink sink(*m.blocks, s.fields.get(field::volume));
-  for (auto& b : s.blocks) b.material->add_tangent(s.context(b), sink);
+  if (!m.bond_stiffness) {
+    // Positions of ghosts (and any halo state of the models) as the last force evaluation left them.
+    std::fill(m.blocks->values.begin(), m.blocks->values.end(), 0.0);
+    BlockSink sink(*m.blocks, s.fields.get(field::volume));
+    for (auto& b : s.blocks) b.material->add_tangent(s.context(b), sink);
+  }
   m.matrix->resumeFill();
   m.matrix->setAllToScalar(0.0);
   flush_blocks(*m.blocks, *m.matrix, m.point_gid.data(), m.col_lid.data(), m.num_owned, m.prescribed.data());
@@ -475,7 +633,12 @@ LinearSolveResult ImplicitSystem::solve(const double* rhs, double* x, double tol
       result.message = e.what();
     }
     if (result.converged) {
-      m.options.preconditioner = p;  // later solves of this run start from the one that worked
+      // Later solves of this run start from the one that worked; the log says why it changed.
+      int rank = 0;
+      MPI_Comm_rank(m.scene->comm, &rank);
+      if (p != m.options.preconditioner && rank == 0)
+        std::fprintf(stderr, "warning: the linear solves continue with the %s preconditioner (%s)\n", p.c_str(), notes.c_str());
+      m.options.preconditioner = p;
       break;
     }
     notes += (notes.empty() ? "" : "; ") + p + ": " + (result.message.empty() ? "not converged" : gist(result.message));

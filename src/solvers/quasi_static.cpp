@@ -119,7 +119,8 @@ class QuasiStatic : public Solver {
         .optional_bool("Belos Print Status", false, "accepted for Peridigm decks (Kerf logs linear iterations per load step)")
         .optional_string("Kerf Preconditioner", "Jacobi",
                          "preconditioner of the linear solves: Jacobi (3x3 blocks matrix-free, Ifpack2's assembled), RILUK (ILU(0), assembled only), "
-                         "MueLu (smoothed aggregation through Stratimikos, assembled only) or None; RILUK and MueLu fall back to Jacobi if they fail",
+                         "MueLu (smoothed aggregation with rigid-body modes; matrix-free: built on the bonds' spring stiffness, assembled: on the matrix, "
+                         "through Stratimikos) or None; RILUK and MueLu fall back to Jacobi if they fail",
                          {"Jacobi", "RILUK", "MueLu", "None"})
         .optional_string("Kerf Tangent", "Matrix-Free",
                          "Matrix-Free: the analytic K applied in O(bonds) per product (3x3 block Jacobi; finite-difference products "
@@ -369,12 +370,15 @@ class QuasiStatic : public Solver {
     linear_.preconditioner = "Stratimikos";
   }
 
-  // RILUK, MueLu and a Stratimikos list precondition with the matrix: `where` (a deck path) says
-  // which, `how` how to assemble it.
+  // RILUK and a Stratimikos list precondition with the matrix: `where` (a deck path) says which,
+  // `how` how to assemble it. MueLu takes either form (matrix-free: built on a bond stiffness
+  // scaled by the analytic tangent's diagonal, which finite differences do not give).
   void check_assembled(const std::string& where, const std::string& how) const {
     const std::string& p = linear_.preconditioner;
-    if (linear_.matrix_free && (p == "RILUK" || p == "MueLu" || p == "Stratimikos"))
+    if (linear_.matrix_free && (p == "RILUK" || p == "Stratimikos"))
       throw DeckError(where, (p == "Stratimikos" ? std::string("a Stratimikos list") : p) + " needs the assembled tangent (" + how + ")");
+    if (linear_.finite_difference && p == "MueLu")
+      throw DeckError(where, "MueLu needs the analytic tangent ('Kerf Tangent' = 'Matrix-Free' or 'Assembled', not 'Finite Difference')");
   }
 
   double residual(Scene& s, RunControl& rc, double t, const std::vector<double>& du, const std::vector<char>& prescribed,
@@ -792,7 +796,7 @@ class NoxQuasiStatic : public QuasiStatic {
         .optional_string("Jacobian Operator", "Matrix-Free", "Matrix-Free: Kerf's matrix-free tangent; Derivative: the assembled one",
                          {"Matrix-Free", "Derivative"})
         .optional_string("Preconditioner", "None",
-                         "None; User Defined / AztecOO: Kerf's Jacobi; MueLu / ML: MueLu through Stratimikos (Derivative only)",
+                         "None; User Defined / AztecOO: Kerf's Jacobi; MueLu / ML: MueLu (as QuasiStatic's Kerf Preconditioner MueLu)",
                          {"None", "User Defined", "AztecOO", "MueLu", "ML"})
         .optional_int("Max Iterations", 0, "linear iterations per solve; 0: the number of unknowns")
         .optional_double("Tolerance", 1e-8, "", "relative residual of each linear solve (Kerf's default)", 0.0, true)

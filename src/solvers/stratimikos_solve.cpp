@@ -4,6 +4,7 @@
 #include "core/param_spec.hpp"
 #include "solvers/implicit_support.hpp"
 
+#include <MueLu_CreateTpetraPreconditioner.hpp>
 #include <Stratimikos_DefaultLinearSolverBuilder.hpp>
 #include <Stratimikos_MueLuHelpers.hpp>
 #include <Teuchos_AbstractFactoryStd.hpp>
@@ -257,6 +258,54 @@ Teuchos::ParameterList stratimikos_muelu_list(const std::string& method, long lo
   muelu.set("coarse: type", "RELAXATION");
   muelu.set("coarse: max size", 500);
   return list;
+}
+
+struct RigidBodyMultigrid::Impl {
+  Teuchos::RCP<MueLu::TpetraOperator<double, int, long long, MV::node_type>> op;
+};
+
+RigidBodyMultigrid::RigidBodyMultigrid() : impl_(new Impl) {}
+RigidBodyMultigrid::~RigidBodyMultigrid() = default;
+
+Teuchos::RCP<TpetraOp> RigidBodyMultigrid::preconditioner() const { return impl_->op; }
+
+void RigidBodyMultigrid::update(const Teuchos::RCP<Matrix>& a, const double* positions) {
+  impl_->op = Teuchos::null;
+  const auto map = a->getRowMap();
+  const size_t n = map->getNodeNumElements();
+  // The modes about the centroid of the points (better conditioned than about the origin).
+  double local[4] = {0.0, 0.0, 0.0, static_cast<double>(n / 3)}, all[4];
+  for (size_t k = 0; k < n; ++k) local[k % 3] += positions[k];
+  MPI_Comm comm = *Teuchos::rcp_dynamic_cast<const Teuchos::MpiComm<int>>(map->getComm(), true)->getRawMpiComm();
+  MPI_Allreduce(local, all, 4, MPI_DOUBLE, MPI_SUM, comm);
+  double centre[3];
+  for (int d = 0; d < 3; ++d) centre[d] = all[3] > 0.0 ? all[d] / all[3] : 0.0;
+  auto modes = Teuchos::rcp(new MV(map, 6));
+  for (int m = 0; m < 6; ++m) {
+    auto v = modes->getDataNonConst(m);
+    for (size_t i = 0; i < n / 3; ++i) {
+      const double x[3] = {positions[3 * i] - centre[0], positions[3 * i + 1] - centre[1], positions[3 * i + 2] - centre[2]};
+      for (int d = 0; d < 3; ++d) v[3 * i + d] = d == m ? 1.0 : 0.0;  // translations (m < 3)
+      if (m >= 3) {
+        // Rotation about axis m - 3: e_axis x (x - centre).
+        const int axis = m - 3, p = (axis + 1) % 3, q = (axis + 2) % 3;
+        v[3 * i + p] = -x[q];
+        v[3 * i + q] = x[p];
+      }
+    }
+  }
+  Teuchos::ParameterList list;
+  list.set("verbosity", "none");
+  list.set("number of equations", 3);
+  list.set("smoother: type", "CHEBYSHEV");
+  // Degree 2 (MueLu's default is 1; degree 1 took 137 CG iterations on a 16^3 cube, degree 3 81
+  // in the same time): on 97k points 152 iterations in 61 s, against degree 3's 131 in 66 s.
+  list.sublist("smoother: params").set("chebyshev: degree", 2);
+  list.set("coarse: type", "RELAXATION");  // stratimikos_muelu_list says why
+  list.set("coarse: max size", 500);
+  list.sublist("user data").set("Nullspace", modes);
+  Teuchos::RCP<TpetraOp> op = a;
+  impl_->op = MueLu::CreateTpetraPreconditioner<double, int, long long, MV::node_type>(op, list);
 }
 
 std::shared_ptr<const Teuchos::ParameterList> checked_stratimikos_list(const Teuchos::ParameterList& deck,

@@ -43,4 +43,23 @@ class StratimikosSolver {
 // factored: stratimikos_solve.cpp says why), MueLu silent.
 Teuchos::ParameterList stratimikos_muelu_list(const std::string& method, long long rows);
 
+// MueLu's smoothed-aggregation hierarchy of a matrix (3 DOFs per point, point by point in the
+// row map's order) with the six rigid-body modes of the points as its near null space:
+// translations alone, MueLu's default, leave rotations to the smoother and the iteration count
+// grows with the number of points. Chebyshev smoothing (symmetric, for CG); the coarse level
+// relaxed, as in stratimikos_muelu_list.
+class RigidBodyMultigrid {
+ public:
+  RigidBodyMultigrid();
+  ~RigidBodyMultigrid();
+  // Builds the hierarchy anew on `a`'s current values, `positions` 3 per owned point. Throws
+  // what MueLu throws.
+  void update(const Teuchos::RCP<StratimikosSolver::Matrix>& a, const double* positions);
+  Teuchos::RCP<Tpetra::Operator<double, int, long long>> preconditioner() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 }  // namespace kerf

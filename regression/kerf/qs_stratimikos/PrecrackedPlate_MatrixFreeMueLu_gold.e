@@ -1,0 +1,1 @@
+../../peridigm/PrecrackedPlate/PrecrackedPlate_gold.e
