@@ -119,8 +119,8 @@ class QuasiStatic : public Solver {
         .optional_bool("Belos Print Status", false, "accepted for Peridigm decks (Kerf logs linear iterations per load step)")
         .optional_string("Kerf Preconditioner", "Jacobi",
                          "preconditioner of the linear solves: Jacobi (3x3 blocks matrix-free, Ifpack2's assembled), RILUK (ILU(0), assembled only), "
-                         "MueLu (smoothed aggregation with rigid-body modes; matrix-free: built on the bonds' spring stiffness, assembled: on the matrix, "
-                         "through Stratimikos) or None; RILUK and MueLu fall back to Jacobi if they fail",
+                         "MueLu (smoothed aggregation; matrix-free: built on the bonds' spring stiffness with rigid-body modes, assembled: on the "
+                         "matrix through Stratimikos, translations only) or None; RILUK and MueLu fall back to Jacobi if they fail",
                          {"Jacobi", "RILUK", "MueLu", "None"})
         .optional_string("Kerf Tangent", "Matrix-Free",
                          "Matrix-Free: the analytic K applied in O(bonds) per product (3x3 block Jacobi; finite-difference products "
