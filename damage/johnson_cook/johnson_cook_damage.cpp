@@ -129,10 +129,11 @@ class JohnsonCookDamage : public DamageModel {
       if (!(increment > 0.0)) continue;
       const double rate = b.dt > 0.0 ? increment / b.dt : 0.0;
       const double* sigma_i = sigma + 9 * static_cast<size_t>(i);
-      const double eps_f = johnson_cook_damage::failure_strain(p_, johnson_cook_damage::triaxiality(sigma_i), rate,
+      const double q = johnson_cook_damage::von_mises(sigma_i);
+      const double eps_f = johnson_cook_damage::failure_strain(p_, johnson_cook_damage::triaxiality(sigma_i, q), rate,
                                                                T ? T[i] : p_.T0);
       const double next =
-          evolution ? johnson_cook_damage::evolve_damage(increment, eps_f, johnson_cook_damage::von_mises(sigma_i),
+          evolution ? johnson_cook_damage::evolve_damage(increment, eps_f, q,
                                                          length_ > 0.0 ? length_ : std::cbrt(volume[i]),
                                                          fracture_energy_, initiation[i], initiation_stress[i], D[i])
                     : D[i] + increment / eps_f;

@@ -32,11 +32,10 @@ inline double von_mises(const double* sigma) {
   return std::sqrt(1.5 * mat3::contract(s, s));
 }
 
-// Triaxiality of a Cauchy stress: (tr sigma / 3) / von Mises; 0 when the deviator vanishes.
-inline double triaxiality(const double* sigma) {
-  const double q = von_mises(sigma);
-  return q > 0.0 ? mat3::trace(sigma) / 3.0 / q : 0.0;
-}
+// Triaxiality of a Cauchy stress whose von Mises stress is q: (tr sigma / 3) / q; 0 when the
+// deviator vanishes.
+inline double triaxiality(const double* sigma, double q) { return q > 0.0 ? mat3::trace(sigma) / 3.0 / q : 0.0; }
+inline double triaxiality(const double* sigma) { return triaxiality(sigma, von_mises(sigma)); }
 
 // One point's damage after a plastic strain increment d_eqps, with a fracture-energy damage
 // evolution (Hillerborg, Modeer & Petersson 1976; Abaqus's "ductile damage, displacement type,
@@ -50,15 +49,14 @@ inline double triaxiality(const double* sigma) {
 // towards u_p. Returns the new D (not capped).
 inline double evolve_damage(double d_eqps, double eps_f, double stress, double length, double fracture_energy,
                             double& initiation, double& initiation_stress, double D) {
+  const double before = initiation;
+  initiation += d_eqps / eps_f;
   double beyond = d_eqps;  // the part of the increment after initiation
-  if (initiation < 1.0) {
-    const double needed = (1.0 - initiation) * eps_f;
-    initiation += d_eqps / eps_f;
+  if (before < 1.0) {
+    const double needed = (1.0 - before) * eps_f;
     if (d_eqps <= needed) return D;
     beyond = d_eqps - needed;
     initiation_stress = stress;
-  } else {
-    initiation += d_eqps / eps_f;
   }
   // A point that initiates with no stress (it should not happen: it is yielding) fails at once.
   if (!(initiation_stress > 0.0)) return 1.0e300;

@@ -56,6 +56,7 @@ def energy_scaled_stretch(s_c, horizon):
 def deck(variant, pen_mm, speed, damage, scaling="fixed"):
     v = VARIANTS[variant]
     dx = v["dx"]
+    horizon = 3.2 * dx  # the paper's delta / dx (16 mm / 5 mm), kept at every spacing
     p = pen_mm / 1000.0
     chord = math.sqrt(2 * R * p)  # half length of the contact along the cut
     x0 = -chord - dx              # the disc starts just clear of the block
@@ -65,14 +66,14 @@ def deck(variant, pen_mm, speed, damage, scaling="fixed"):
     subs = {
         "DAMAGE\n": DAMAGE[damage] or "", "HALFLY": repr(v["ly"] / 2), "HALFDX": repr(dx / 2),
         "LX": repr(v["lx"]), "LY": repr(v["ly"]), "LZ": repr(v["lz"]),
-        "NX": str(nx), "NY": str(ny), "NZ": str(nz), "HORIZON": repr(3.2 * dx),
+        "NX": str(nx), "NY": str(ny), "NZ": str(nz), "HORIZON": repr(horizon),
         "SEARCH": repr(0.9 * dx), "CONTACT": repr(0.6 * dx),
         "PEN": repr(p), "SPEED": repr(speed), "X0": repr(x0), "FINAL": repr(travel / speed),
         "KPEN": "%.3e" % (10 * 29.8e9 / dx ** 2), "OUTFREQ": str(v["outfreq"]),
     }
     if scaling == "energy" and DAMAGE[damage]:
         for s_c in ("0.0022", "0.01"):
-            scaled = energy_scaled_stretch(float(s_c), 3.2 * dx)
+            scaled = energy_scaled_stretch(float(s_c), horizon)
             subs["DAMAGE\n"] = subs["DAMAGE\n"].replace("Stretch: %s\n" % s_c, "Stretch: %.6g\n" % scaled)
     if DAMAGE[damage] is None:
         text = text.replace("  Damage Models:\nDAMAGE", "").replace('      Damage Model: "Rock Failure"\n', "")

@@ -200,12 +200,12 @@ std::vector<std::vector<int>> bond_sparsity(const Scene& s, const std::vector<ch
 // tangent's O(neighbors^2) per point is what matrix-free avoids): every kept, unbroken bond as a
 // central spring along its current direction e, K_ij = -k_ij e e^T and K_ii = sum_j k_ij e e^T,
 // with k_ij = sqrt(c_i c_j) (1 - bond damage) V_i V_j / |xi|. c_i makes the trace of point i's
-// diagonal block the material tangent's (`material_diagonal`: d f/d y, 9 per local point, owned
-// ones summed), so stiffer blocks stay stiffer. Like the tangent it scales with dx at a fixed
+// diagonal block the material tangent's (`material_trace`: -V_i tr (d f/d y)_ii per owned point),
+// so stiffer blocks stay stiffer. Like the tangent it scales with dx at a fixed
 // delta / dx, so the two are spectrally equivalent with constants that do not depend on the
 // number of points, which is what keeps multigrid's iteration count bounded; it is symmetric,
 // and rigid motions are its null space. O(bonds) per assembly.
-void add_bond_stiffness(Scene& s, const std::vector<char>& kept, const double* material_diagonal, PointBlocks& out) {
+void add_bond_stiffness(Scene& s, const std::vector<char>& kept, const std::vector<double>& material_trace, PointBlocks& out) {
   const int nl = s.dec.num_local, no = s.dec.num_owned;
   const int* off = s.dec.bonds.offsets.data();
   const int* nbr = s.dec.bonds.neighbors.data();
@@ -222,8 +222,7 @@ void add_bond_stiffness(Scene& s, const std::vector<char>& kept, const double* m
   for (int i = 0; i < no; ++i) {
     double springs = 0.0;
     for (int b = off[i]; b < off[i + 1]; ++b) springs += spring(i, b);
-    const double trace = -vol[i] * mat3::trace(material_diagonal + 9 * i);
-    scale[i] = springs > 0.0 && trace > 0.0 ? trace / springs : 0.0;
+    scale[i] = springs > 0.0 && material_trace[i] > 0.0 ? material_trace[i] / springs : 0.0;
   }
   if (s.halo) s.halo->import(scale.data(), 1);
   std::fill(out.values.begin(), out.values.end(), 0.0);
@@ -374,15 +373,12 @@ int max_iterations(const ImplicitSystem::Impl& m) {
 // and its setup costs several CG iterations: Newton iterations of a load step, and load steps of
 // an elastic run, reuse it. (MueLu 13.2's own reuse of aggregates, "reuse: type" RP or tP, fails
 // on this matrix: "Trying to insert a new entry into a static graph".)
-bool bond_stiffness_changed(ImplicitSystem::Impl& m, Scene& s, const double* material_diagonal, const char* prescribed,
-                            const double* diagonal) {
+bool bond_stiffness_changed(ImplicitSystem::Impl& m, Scene& s, const std::vector<double>& material_trace,
+                            const char* prescribed, const double* diagonal) {
   const int n = m.num_owned;
-  const double* vol = s.fields.get(field::volume);
-  std::vector<double> trace(n);
-  for (int i = 0; i < n; ++i) {
-    trace[i] = -vol[i] * mat3::trace(material_diagonal + 9 * i);
-    if (diagonal) trace[i] += diagonal[3 * i] + diagonal[3 * i + 1] + diagonal[3 * i + 2];
-  }
+  std::vector<double> trace = material_trace;
+  if (diagonal)
+    for (int i = 0; i < n; ++i) trace[i] += diagonal[3 * i] + diagonal[3 * i + 1] + diagonal[3 * i + 2];
   int changed = m.built_trace.size() != trace.size() || !std::equal(prescribed, prescribed + 3 * n, m.built_prescribed.begin());
   for (int i = 0; i < n && !changed; ++i)
     changed = std::abs(trace[i] - m.built_trace[i]) > 0.05 * std::abs(m.built_trace[i]);
@@ -575,8 +571,11 @@ void ImplicitSystem::assemble(Scene& s, const char* prescribed, const double* di
         for (int r = 0; r < 3; ++r) m.block_inverse[9 * i + 4 * r] = 1.0;
       }
     }
-    if (!m.bond_stiffness || !bond_stiffness_changed(m, s, blocks.data(), prescribed, diagonal)) return;
-    add_bond_stiffness(s, m.kept_bonds, blocks.data(), *m.blocks);
+    if (!m.bond_stiffness) return;
+    std::vector<double> material_trace(m.num_owned);  // each point's diagonal stiffness, -V_i tr (d f/d y)_ii
+    for (int i = 0; i < m.num_owned; ++i) material_trace[i] = -vol[i] * mat3::trace(blocks.data() + 9 * i);
+    if (!bond_stiffness_changed(m, s, material_trace, prescribed, diagonal)) return;
+    add_bond_stiffness(s, m.kept_bonds, material_trace, *m.blocks);
     m.multigrid_stale = true;
   }
   std::fill(m.prescribed.begin(), m.prescribed.end(), 0.0);

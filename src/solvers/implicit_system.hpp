@@ -2,7 +2,8 @@
 // The linearized system of the implicit solvers: the stiffness K = -d(V f)/du over the owned DOFs
 // from the materials' analytic tangents, prescribed DOFs' rows and columns replaced by the
 // identity, solved by a Belos Krylov method. Three forms: matrix-free (K applied in O(bonds) per
-// product, a 3 x 3 block-Jacobi preconditioner from the diagonal blocks), finite-difference
+// product, a 3 x 3 block-Jacobi preconditioner from the diagonal blocks, or MueLu built on a
+// bond-spring matrix scaled by those blocks), finite-difference
 // (K w = -V (f(y + eps w) - f(y)) / eps, one force evaluation per product, for materials without
 // an analytic tangent), or assembled (a Tpetra CrsMatrix with the peridynamic sparsity,
 // O(neighbors^2) entries per point for state-based materials, Ifpack2 preconditioners, or
@@ -25,8 +26,9 @@ struct LinearSolverOptions {
   std::string method = "CG";             // Belos: "CG" (K is symmetric positive definite) or "GMRES"
   std::string preconditioner = "Jacobi";  // "Jacobi" (3 x 3 blocks matrix-free, Ifpack2's point Jacobi
                                          // assembled), "RILUK" (ILU(0), assembled only), "MueLu"
-                                         // (through Stratimikos, assembled only), "Stratimikos" (the
-                                         // `stratimikos` list decides, assembled only) or "None"
+                                         // (matrix-free: on the bond springs; assembled: through
+                                         // Stratimikos; not with finite differences), "Stratimikos"
+                                         // (the `stratimikos` list decides, assembled only) or "None"
   std::shared_ptr<const Teuchos::ParameterList> stratimikos;  // with "Stratimikos": the list, in
                                                               // Stratimikos' names
   int max_iterations = 0;                // 0: the number of rows

@@ -91,11 +91,10 @@ class Verlet : public Solver {
                                   : std::string()));
     for (long long step = first; step <= nsteps; ++step) {
       const double t_old = t0 + (step - 1) * dt, t_new = t0 + step * dt;
-      for (int k = 0; k < n3; ++k) v[k] += half_dt * a[k];
-      // Numerical Damping (PeriHub's Peridigm): v^{n+1/2} <- (1 - eta) v^{n+1/2}, before the
-      // prescribed DOFs take their velocity (so they are not damped); skipped when zero.
-      if (damping_ > 0)
-        for (int k = 0; k < n3; ++k) v[k] *= keep;
+      // The half kick, then Numerical Damping (PeriHub's Peridigm): v^{n+1/2} <- (1 - eta)
+      // v^{n+1/2}, before the prescribed DOFs take their velocity (so they are not damped); undamped,
+      // keep = 1 leaves every bit as it was.
+      for (int k = 0; k < n3; ++k) v[k] = (v[k] + half_dt * a[k]) * keep;
       for (auto& c : s.conditions) c->set_velocity(bc, t_old, t_new);
       // y = (x + u^n) + dt v^{n+1/2}, then u^{n+1} = u^n + dt v^{n+1/2}: Peridigm's order of
       // operations, so results agree to the last bit where the arithmetic is the same.
