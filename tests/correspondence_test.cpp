@@ -222,6 +222,31 @@ TEST(Correspondence, RigidRotationGivesNoStrainRate) {
   }
 }
 
+// `Rotation Increment` = Peridigm reproduces Peridigm's update, whose Rodrigues term of second
+// order has the opposite sign: under a steady spin each Q is a rotation scaled by 1 + (w dt)^2 in
+// the spin plane, so after n steps R^T R - I = 2 n (w dt)^2 there, where Rodrigues' R stays
+// orthogonal to round-off (RigidRotationGivesNoStrainRate).
+TEST(Correspondence, PeridigmsRotationIncrementDriftsFromARotation) {
+  const double w = 2.0, dt = 1e-3;
+  const int steps = 100;
+  double V[9], R[9], Vn[9], Rn[9], d[9];
+  kerf::mat3::identity(V);
+  kerf::mat3::identity(R);
+  for (int step = 1; step <= steps; ++step) {
+    const double t = step * dt, c = std::cos(w * t), sn = std::sin(w * t);
+    const double F[9] = {c, -sn, 0, sn, c, 0, 0, 0, 1};
+    const double Fdot[9] = {-w * sn, -w * c, 0, w * c, -w * sn, 0, 0, 0, 0};
+    std::copy(V, V + 9, Vn), std::copy(R, R + 9, Rn);
+    ASSERT_TRUE(cr::rotation_update(F, Fdot, Vn, Rn, dt, V, R, d, cr::RotationIncrement::Peridigm));
+  }
+  double RtR[9];
+  kerf::mat3::mul_at(R, R, RtR);
+  const double drift = 2.0 * steps * (w * dt) * (w * dt);  // 8e-4
+  EXPECT_NEAR(RtR[0] - 1.0, drift, 0.02 * drift);
+  EXPECT_NEAR(RtR[4] - 1.0, drift, 0.02 * drift);
+  EXPECT_NEAR(RtR[8], 1.0, 1e-14);  // the spin axis is untouched
+}
+
 TEST(Correspondence, StretchUnderRotationIsMeasuredUnrotated) {
   // F = Rz(a(t)) diag(1 + e(t), 1, 1): the unrotated rate of deformation is the stretch rate
   // edot / (1 + e) along x alone, whatever the rotation (objectivity of the update).

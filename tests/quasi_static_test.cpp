@@ -297,3 +297,91 @@ TEST(QuasiStatic, PredictorFromThePreviousSolverList) {
   EXPECT_LT(with, without) << "Newton iterations of the second list's step: " << with << " with the predictor, "
                            << without << " without";
 }
+
+// The last record's values of an element variable, by name (block 1), empty if absent.
+std::vector<double> last_element_variable(const std::string& file, const std::string& name) {
+  int cpu = 8, io = 0;
+  float version = 0;
+  std::vector<double> values;
+  const int exo = ex_open(file.c_str(), EX_READ, &cpu, &io, &version);
+  if (exo < 0) return values;
+  int count = 0;
+  ex_get_variable_param(exo, EX_ELEM_BLOCK, &count);
+  const int records = static_cast<int>(ex_inquire_int(exo, EX_INQ_TIME));
+  int block_id = 0;
+  ex_get_ids(exo, EX_ELEM_BLOCK, &block_id);
+  for (int k = 1; k <= count; ++k) {
+    char var[MAX_STR_LENGTH + 1] = {0};
+    ex_get_variable_name(exo, EX_ELEM_BLOCK, k, var);
+    if (name != var) continue;
+    values.resize(static_cast<size_t>(ex_inquire_int(exo, EX_INQ_ELEM)));
+    ex_get_var(exo, records, EX_ELEM_BLOCK, k, block_id, static_cast<int64_t>(values.size()), values.data());
+  }
+  ex_close(exo);
+  return values;
+}
+
+// A load step whose increment inverts points (det F <= 0) is halved: its state is inadmissible.
+// Before, the correspondence material released those points for good, and a step whose every
+// free point was released "converged" on forces that were simply gone.
+TEST(QuasiStatic, ALoadStepThatInvertsPointsIsHalvedNotReleased) {
+  TempDir dir;
+  // The right face jumps by -35 mm at t = 1.5, past every other point: the steps 1 -> 2 and
+  // 1 -> 1.5 invert the points next to it; 1 -> 1.25 (no load) converges; 1.25 -> 1.5 inverts them
+  // again and a third halving exceeds the limit of 2.
+  std::string deck = replace_once(kDeck, "TOLERANCE", "1.0e-6");  // above the round-off of F = I at rest
+  deck = replace_once(deck, "else{value=0.001;}", "else{value=-0.035;}");
+  deck = replace_once(deck, R"(<Parameter name="Material Model" type="string" value="Elastic"/>)",
+                      R"(<Parameter name="Material Model" type="string" value="Elastic Correspondence"/>
+      <Parameter name="Hourglass Coefficient" type="double" value="0.02"/>)");
+  deck = replace_once(deck, R"(<Parameter name="Nonlinear_Solver_Iterations" type="bool" value="true"/>)",
+                      R"(<Parameter name="Nonlinear_Solver_Iterations" type="bool" value="true"/>
+      <Parameter name="Correspondence_Released" type="bool" value="true"/>)");
+  kerf_test::write_file(dir.file("bar.xml"), deck);
+  const auto r = run_kerf({"bar.xml"}, dir.path());
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("load step to t = 2 not converged (its increment inverts 8 points (det F <= 0)); halving it"),
+            std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("The outputs hold the last converged load step (time 1.25)"), std::string::npos) << r.err;
+  const std::vector<double> released = last_element_variable(dir.file("bar.e"), "Correspondence_Released");
+  ASSERT_EQ(released.size(), 16u);
+  for (size_t i = 0; i < released.size(); ++i) EXPECT_EQ(released[i], 0.0) << "point " << i + 1;
+}
+
+// A load step that fails leaves nothing behind: what its attempts accumulated in fields carried
+// in place (FieldSpec::history; here Johnson-Cook ductile damage from the trial states' plastic
+// strain) is undone with the bond damage, so the run keeps the last converged state.
+TEST(QuasiStatic, AFailedLoadStepLeavesNoDuctileDamage) {
+  TempDir dir;
+  // Pulled 1 mm (3 % strain, 20 times the yield strain) at t = 1.5 with one Newton iteration
+  // allowed: the loaded attempts fail, 1 -> 1.25 (no load) converges, the run stops there.
+  std::string deck = replace_once(kDeck, "TOLERANCE", "1.0e-6");
+  deck = replace_once(deck, R"(<Parameter name="Maximum Solver Iterations" type="int" value="3"/>)",
+                      R"(<Parameter name="Maximum Solver Iterations" type="int" value="1"/>)");
+  deck = replace_once(deck, R"(<Parameter name="Material Model" type="string" value="Elastic"/>)",
+                      R"(<Parameter name="Material Model" type="string" value="Elastic Plastic Correspondence"/>
+      <Parameter name="Hourglass Coefficient" type="double" value="0.02"/>
+      <Parameter name="Yield Stress" type="double" value="150.0e6"/>)");
+  deck = replace_once(deck, R"(<Parameter name="Material" type="string" value="steel"/>)",
+                      R"(<Parameter name="Material" type="string" value="steel"/>
+      <Parameter name="Damage Model" type="string" value="ductile"/>)");
+  deck = replace_once(deck, R"(  <ParameterList name="Boundary Conditions">)", R"(  <ParameterList name="Damage Models">
+    <ParameterList name="ductile">
+      <Parameter name="Damage Model" type="string" value="Johnson Cook"/>
+      <Parameter name="D1" type="double" value="0.05"/>
+      <Parameter name="D2" type="double" value="0.0"/>
+      <Parameter name="D3" type="double" value="0.0"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Boundary Conditions">)");
+  deck = replace_once(deck, R"(<Parameter name="Nonlinear_Solver_Iterations" type="bool" value="true"/>)",
+                      R"(<Parameter name="Nonlinear_Solver_Iterations" type="bool" value="true"/>
+      <Parameter name="Ductile_Damage" type="bool" value="true"/>)");
+  kerf_test::write_file(dir.file("bar.xml"), deck);
+  const auto r = run_kerf({"bar.xml"}, dir.path());
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("The outputs hold the last converged load step (time 1.25)"), std::string::npos) << r.err;
+  const std::vector<double> damage = last_element_variable(dir.file("bar.e"), "Ductile_Damage");
+  ASSERT_EQ(damage.size(), 16u);
+  for (size_t i = 0; i < damage.size(); ++i) EXPECT_EQ(damage[i], 0.0) << "point " << i + 1;
+}

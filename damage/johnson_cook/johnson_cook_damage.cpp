@@ -99,10 +99,12 @@ class JohnsonCookDamage : public DamageModel {
 
   void declare_fields(FieldStore& f) const override {
     f.declare_bond_field(field::bond_damage);
-    f.declare({kDuctileDamage, 1, /*halo=*/true});
-    f.declare({kEqpsSeen, 1});
-    if (degradation_) f.declare({field::stress_degradation, 1});
-    if (fracture_energy_ > 0.0) f.declare({kInitiation, 1}), f.declare({kInitiationStress, 1});
+    constexpr bool history = true;  // accumulated in place: a retried load step restores them
+    f.declare({kDuctileDamage, 1, /*halo=*/true, false, false, history});
+    f.declare({kEqpsSeen, 1, false, false, false, history});
+    if (degradation_) f.declare({field::stress_degradation, 1, false, false, false, history});
+    if (fracture_energy_ > 0.0)
+      f.declare({kInitiation, 1, false, false, false, history}), f.declare({kInitiationStress, 1, false, false, false, history});
   }
 
   long long update_bond_damage(const BlockContext& b) override {

@@ -103,8 +103,13 @@ int kinematics(int begin, int end, const int* offsets, const int* neighbors, con
 //   R_n+1 = Q R_n with Q = exp(dt Omega) = I + sin(dt |omega|)/|omega| Omega + (1 - cos(dt |omega|))/|omega|^2 Omega^2
 //   V_n+1 = V_n + dt (L V_n - V_n Omega)
 // Returns false when F is singular (nothing is written then).
+// How Q is built from the spin (`Rotation Increment`): Rodrigues' formula, exp(dt Omega), or
+// Peridigm's, which has the opposite sign on its second term, so its Q (and R) drift from a
+// rotation under spin by (dt |omega|)^2 per step; kept only to reproduce Peridigm's results.
+enum class RotationIncrement { Rodrigues, Peridigm };
 inline bool rotation_update(const double* F, const double* F_dot, const double* V_n, const double* R_n, double dt,
-                            double* V_np1, double* R_np1, double* d) {
+                            double* V_np1, double* R_np1, double* d,
+                            RotationIncrement increment = RotationIncrement::Rodrigues) {
   double F_inv[9], L[9];
   const double J = mat3::invert(F, F_inv);
   if (J == 0.0 || !std::isfinite(J)) return false;
@@ -132,9 +137,8 @@ inline bool rotation_update(const double* F, const double* F_dot, const double* 
   mat3::identity(Q);
   if (om2 > 1e-30) {
     const double m = std::sqrt(om2);
-    // Rodrigues' formula, exp(dt Omega). Peridigm's code has the opposite sign on the second
-    // term, which makes Q (and R) drift from a rotation under spin; Kerf keeps R orthogonal.
-    const double s1 = std::sin(dt * m) / m, s2 = (1.0 - std::cos(dt * m)) / om2;
+    const double s1 = std::sin(dt * m) / m;
+    const double s2 = (increment == RotationIncrement::Peridigm ? -1.0 : 1.0) * (1.0 - std::cos(dt * m)) / om2;
     double Omega2[9];
     mat3::mul(Omega, Omega, Omega2);
     for (int k = 0; k < 9; ++k) Q[k] += s1 * Omega[k] + s2 * Omega2[k];

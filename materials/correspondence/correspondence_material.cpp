@@ -19,12 +19,17 @@ namespace {
 // its F no longer describes its neighborhood (a neighborhood losing bonds makes F jump). In the
 // fine cutting run at K_IC 65 one rake-face point's own force went from 3e14 to 2.5e18 N/m^3 in
 // two steps and blew the run up; released, it is a free particle (input_decks/orthogonal_cutting).
+// A quasi-static load step is exempt: its increment is the user's, and one that is too large is
+// halved by the solver instead (with a point released in it, the halved step "converged" on
+// forces that were simply gone: verification/AdaptiveQuasiStaticSolver).
 constexpr double kMaximumStrainIncrement = 0.5;
 const char* kAutomatic = "Automatic";
 const char* kNone = "None";
 const char* kHourglass = "Littlewood Hourglass";
 const char* kWuRen = "Wu Ren";
 const char* kNonuniformElastic = "Nonuniform Elastic";
+const char* kRodrigues = "Rodrigues";
+const char* kPeridigmRotation = "Peridigm";
 }  // namespace
 
 ComponentSpec& add_correspondence_params(ComponentSpec& s) {
@@ -50,6 +55,12 @@ ComponentSpec& add_correspondence_params(ComponentSpec& s) {
                     "support of the local gradient, in units of the point's spacing cbrt(V) (1.5: the 18 face and "
                     "edge neighbors of a cubic lattice)",
                     1.0);
+  s.optional_string("Rotation Increment", kRodrigues,
+                    "how the rotation R of F = V R is advanced from the spin over a step: 'Rodrigues' (exp(dt Omega): R "
+                    "stays a rotation), 'Peridigm' (Peridigm's formula, whose second-order term has the opposite sign, "
+                    "so R drifts from a rotation by (dt |omega|)^2 per step under spin: for reproducing Peridigm's "
+                    "results, e.g. its AdaptiveQuasiStaticSolver gold)",
+                    {kRodrigues, kPeridigmRotation});
   s.optional_double("Stabilization Coefficient", 1.0, "",
                     "scale of the 'Wu Ren' and 'Nonuniform Elastic' stiffness G = c (K + 4/3 mu) (mu_t / mu) "
                     "tr(K^-1)/3 (mu_t = mu for Nonuniform Elastic); 1 makes a non-uniform mode as stiff as a uniform "
@@ -75,6 +86,7 @@ CorrespondenceMaterial::CorrespondenceMaterial(const Teuchos::ParameterList& p, 
   if (stabilization_ == Stab::Hourglass && hourglass_coefficient_ == 0.0) stabilization_ = Stab::None;
   local_gradient_ = get_bool(p, "Local Gradient", path);
   local_radius_ = get_double(p, "Local Gradient Radius", path);
+  peridigm_rotation_ = get_string(p, "Rotation Increment", path) == kPeridigmRotation;
 }
 
 bool CorrespondenceMaterial::any_released(const BlockContext& b) const {
@@ -111,7 +123,7 @@ void CorrespondenceMaterial::declare_fields(FieldStore& f) const {
   f.declare({cf::unrotated_stress, 9, false, false, true});
   f.declare({cf::cauchy_stress, 9});
   if (local_gradient_) f.declare({field::essential_boundary, 1});
-  f.declare({cf::released, 1, /*halo=*/true});
+  f.declare({cf::released, 1, /*halo=*/true, false, false, /*history=*/true});
   declare_model_fields(f);
 }
 
@@ -165,15 +177,20 @@ void CorrespondenceMaterial::compute_force(const BlockContext& b) {
   double* V = f.get(cf::left_stretch);
   double* R = f.get(cf::rotation);
   double* d = f.get(cf::rate_of_deformation);
+  const auto increment =
+      peridigm_rotation_ ? correspondence::RotationIncrement::Peridigm : correspondence::RotationIncrement::Rodrigues;
   for (int i = b.begin; i < b.end; ++i) {
     const size_t o = 9 * static_cast<size_t>(i);
-    if (correspondence::is_released(k_inverse + o) ||
-        !correspondence::rotation_update(F + o, F_dot + o, V_n + o, R_n + o, dt, V + o, R + o, d + o) ||
-        dt * std::sqrt(mat3::contract(d + o, d + o)) > kMaximumStrainIncrement) {
+    const bool singular_k = correspondence::is_released(k_inverse + o);
+    const bool singular_f =
+        !singular_k && !correspondence::rotation_update(F + o, F_dot + o, V_n + o, R_n + o, dt, V + o, R + o, d + o, increment);
+    if (singular_k || singular_f ||
+        (!b.load_step && dt * std::sqrt(mat3::contract(d + o, d + o)) > kMaximumStrainIncrement)) {
       std::copy(V_n + o, V_n + o + 9, V + o);
       std::copy(R_n + o, R_n + o + 9, R + o);
       std::fill(d + o, d + o + 9, 0.0);
-      std::fill(k_inverse + o, k_inverse + o + 9, 0.0);
+      // Released, unless a load step made F singular: that point is counted as inverted below.
+      if (!(singular_f && b.load_step)) std::fill(k_inverse + o, k_inverse + o + 9, 0.0);
     }
   }
 
@@ -202,6 +219,12 @@ void CorrespondenceMaterial::compute_force(const BlockContext& b) {
     const double J = correspondence::is_released(k_inverse + o) ? 0.0 : mat3::invert(F + o, F_inv);
     if (!(J > 0.0) || !std::isfinite(J)) {  // singular shape tensor, or an inverted point
       std::fill(A, A + 9, 0.0);
+      if (b.load_step && !correspondence::is_released(k_inverse + o)) {
+        // A load step that inverts a point is too large, not a reason to release it: the state
+        // is inadmissible and the solver retries the step smaller.
+        ++*b.inverted_points;
+        continue;
+      }
       std::fill(k_inverse + o, k_inverse + o + 9, 0.0);
       newly_released_.push_back(i);  // flagged after this step's force loop (every rank alike)
       ++released_count;
@@ -222,7 +245,7 @@ void CorrespondenceMaterial::compute_force(const BlockContext& b) {
   if (released_count > 2 * warned_released_) {  // first time, then each doubling: a few lines, not one per step
     std::fprintf(stderr,
                  "warning: %s: %lld points carry no correspondence force (too few surviving bonds for an invertible "
-                 "shape tensor, det F <= 0, or a strain increment over 0.5 in one step)\n",
+                 "shape tensor, det F <= 0, or a strain increment over 0.5 in one explicit time step)\n",
                  path_.c_str(), released_count);
     warned_released_ = released_count;
   }

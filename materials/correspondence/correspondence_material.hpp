@@ -69,6 +69,7 @@ class CorrespondenceMaterial : public Material {
   double density_;
   ElasticConstants elastic_;
   Stab stabilization_ = Stab::None;
+  bool peridigm_rotation_ = false;  // `Rotation Increment` = Peridigm (its formula, for its results)
   double hourglass_coefficient_ = 0.0, stabilization_coefficient_ = 1.0;
   std::string path_;
   // The support of each point's bonds this step (local gradient), or null when not enabled.

@@ -26,6 +26,7 @@ KERF_REGISTER_OUTPUT([] {  // accumulated by the correspondence materials only w
   v.declares[0].sum_ghosts = true;
   return v;
 }())
+KERF_REGISTER_OUTPUT(field_output(cf::released, Kind::Element, 1, "1 where a correspondence point is released (no invertible shape tensor, det F <= 0, or a strain increment over 0.5 in one explicit time step): a free particle from then on, else 0"))
 KERF_REGISTER_OUTPUT(field_output(cf::von_mises, Kind::Element, 1, "von Mises stress of the plastic correspondence models (Pa)"))
 KERF_REGISTER_OUTPUT(field_output(cf::eqps, Kind::Element, 1, "equivalent plastic strain"))
 KERF_REGISTER_OUTPUT(field_output(cf::nonuniform, Kind::Element, 1, "size of the non-uniform deformation around the point, sum omega |Y - F xi|^2 V / sum omega |xi|^2 V (a squared strain; zero for affine deformations, grown by zero-energy modes)", true))

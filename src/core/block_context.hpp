@@ -14,6 +14,13 @@ struct BlockContext {
   FieldStore* fields = nullptr;
   const InfluenceFunction* omega = nullptr;
   double dt = 0.0;                     // current time step (rate-dependent models)
+  // dt is a quasi-static load step: the user's choice, not a stable explicit time step, so its
+  // increments may be of any size (a model's "too large for one step" guard does not apply).
+  bool load_step = false;
+  // Where a model counts, in a load step, the points the current positions invert (det F <= 0):
+  // such a state is inadmissible, and the solver retries the step smaller rather than release
+  // them (the Scene's counter for this rank, reset at each force evaluation).
+  long long* inverted_points = nullptr;
 };
 
 }  // namespace kerf

@@ -18,10 +18,18 @@ void FieldStore::declare(const FieldSpec& s) {
                            " and " + std::to_string(have.components) + " components");
   have.halo = have.halo || s.halo;
   have.sum_ghosts = have.sum_ghosts || s.sum_ghosts;
+  have.history = have.history || s.history;
   if (s.two_state && !have.two_state) {
     if (num_points_ != 0) throw std::logic_error("field '" + s.name + "' made two-state after allocation");
     have.two_state = true;
   }
+}
+
+std::vector<std::string> FieldStore::history_names() const {
+  std::vector<std::string> n;
+  for (const auto& kv : fields_)
+    if (kv.second.spec.history) n.push_back(kv.first);
+  return n;
 }
 
 const FieldSpec& FieldStore::spec(const std::string& name) const { return field(name).spec; }
@@ -63,6 +71,11 @@ double* FieldStore::get_old(const std::string& name) {
 void FieldStore::advance_state() {
   for (auto& kv : fields_)
     if (kv.second.spec.two_state) std::copy(kv.second.now.begin(), kv.second.now.end(), kv.second.old.begin());
+}
+
+void FieldStore::revert_state() {
+  for (auto& kv : fields_)
+    if (kv.second.spec.two_state) std::copy(kv.second.old.begin(), kv.second.old.end(), kv.second.now.begin());
 }
 
 void FieldStore::declare_bond_field(const std::string& name) {

@@ -15,6 +15,10 @@ struct FieldSpec {
   bool halo = false;        // kernels read ghost values: import owned -> ghosts before use
   bool sum_ghosts = false;  // kernels write ghost values: export-add ghosts -> owners after use
   bool two_state = false;   // keep a copy at step N besides N+1
+  // Single-state but carried from step to step, updated in place (a released point, accumulated
+  // ductile damage): a solver that retries a step (a halved load step) restores it with the
+  // bond damage.
+  bool history = false;
 };
 
 class FieldStore {
@@ -24,6 +28,7 @@ class FieldStore {
   bool has(const std::string& name) const { return fields_.count(name) != 0; }
   const FieldSpec& spec(const std::string& name) const;
   std::vector<std::string> names() const;
+  std::vector<std::string> history_names() const;  // the fields declared `history`
 
   // Allocates every declared field for `num_points` local points (owned + ghosts), zeroed.
   void allocate(size_t num_points);
@@ -34,6 +39,8 @@ class FieldStore {
   double* get_old(const std::string& name);  // state N (two-state fields only)
   // Copies N+1 into N for every two-state field (end of a step).
   void advance_state();
+  // Copies N into N+1 for every two-state field (a step abandoned: its trial states are undone).
+  void revert_state();
 
   // Per-bond arrays (aligned with the neighbor list). Float: values in [0,1] or small histories.
   void declare_bond_field(const std::string& name);

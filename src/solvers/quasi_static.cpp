@@ -36,7 +36,7 @@ namespace {
 
 // r = V (f + b) at y = x + u + du, zero on prescribed DOFs; returns Peridigm's measure
 // |r|_2 + w |r|_inf (w = 20 for QuasiStatic; 0, NOX's plain |r|_2, for NOXQuasiStatic), infinite
-// when r is not finite.
+// when r is not finite or the positions invert a point (Scene::inverted_points).
 double step_residual(Scene& s, RunControl& rc, double t, const double* du, const char* prescribed, double* r,
                      double infinity_weight) {
   const int n3 = 3 * s.dec.num_owned;
@@ -56,6 +56,7 @@ double step_residual(Scene& s, RunControl& rc, double t, const double* du, const
     local_max = std::max(local_max, std::abs(r[q]));
     if (!std::isfinite(r[q])) local_max = INFINITY;
   }
+  if (s.inverted_points > 0) local_max = INFINITY;
   double total = 0.0, global_max = 0.0;
   MPI_Allreduce(&sum_squares, &total, 1, MPI_DOUBLE, MPI_SUM, s.comm);
   MPI_Allreduce(&local_max, &global_max, 1, MPI_DOUBLE, MPI_MAX, s.comm);
@@ -218,6 +219,11 @@ class QuasiStatic : public Solver {
     std::vector<char> prescribed(n3);
     std::vector<float> saved_damage;
     const bool has_damage_field = s.fields.has_bond_field(field::bond_damage);
+    // Fields carried in place from step to step (FieldSpec::history): saved with the bond damage,
+    // restored when a step is retried.
+    const std::vector<std::string> history_fields = s.fields.history_names();
+    std::vector<std::vector<double>> saved_history(history_fields.size());
+    const size_t num_local = static_cast<size_t>(s.dec.num_local);
     int cuts_total = 0, cuts_this_step = 0;
     long long linear_total = 0;
     std::string history;  // residual histories of the attempts of the current load step
@@ -233,6 +239,10 @@ class QuasiStatic : public Solver {
         const float* d = s.fields.bond(field::bond_damage);
         saved_damage.assign(d, d + s.local_bonds());
       }
+      for (size_t h = 0; h < history_fields.size(); ++h) {
+        const double* f = s.fields.get(history_fields[h]);
+        saved_history[h].assign(f, f + num_local * s.fields.spec(history_fields[h]).components);
+      }
       // Prescribed increments; the free DOFs start from the last step's rate.
       std::fill(du.begin(), du.end(), 0.0);
       std::fill(prescribed.begin(), prescribed.end(), 0);
@@ -247,7 +257,8 @@ class QuasiStatic : public Solver {
         if (predicted < measure) measure = predicted, du.swap(trial);
         else measure = residual(s, rc, t, du, prescribed, r);
       }
-      const StepOutcome step = solve_step(s, rc, system, t, du, prescribed, r, measure, tolerance);
+      const StepOutcome step =
+          std::isfinite(measure) ? solve_step(s, rc, system, t, du, prescribed, r, measure, tolerance) : inadmissible_start(s, measure);
       rc.output_context.nonlinear_solver_iterations += step.iterations;
       linear_total += step.linear;
       measure = step.measures.back();
@@ -255,8 +266,13 @@ class QuasiStatic : public Solver {
         const std::string& why = step.why;
         history += (history.empty() ? "" : "; ") + ("[" + fmt6(t_prev) + " -> " + fmt6(t) + "] ") +
                    join_measures(step.measures) + " (" + why + ")";
-        // Back to the last converged state.
+        // Back to the last converged state: bond damage, the fields carried in place, and the
+        // two-state fields' N+1 (which the failed attempt's last trial state left behind and a
+        // damage model reads before the next force evaluation rewrites it).
+        s.fields.revert_state();
         if (has_damage_field) std::copy(saved_damage.begin(), saved_damage.end(), s.fields.bond(field::bond_damage));
+        for (size_t h = 0; h < history_fields.size(); ++h)
+          std::copy(saved_history[h].begin(), saved_history[h].end(), s.fields.get(history_fields[h]));
         ++cuts_this_step, ++cuts_total;
         if (cuts_this_step > max_cuts_per_step_ || cuts_total > max_cuts_total_) {
           s.set_current_position();
@@ -420,6 +436,18 @@ class QuasiStatic : public Solver {
     o.converged = measure <= tolerance;
     if (!o.converged)
       o.why = "not converged in " + std::to_string(o.iterations) + " Newton iterations" + stall_hint(o.measures);
+    return o;
+  }
+
+  // A step whose prescribed increment (and predictor) already gives no finite residual is not
+  // iterated on: it fails at once, saying why.
+  static StepOutcome inadmissible_start(Scene& s, double measure) {
+    StepOutcome o;
+    o.measures.push_back(measure);
+    long long inverted = 0;
+    MPI_Allreduce(&s.inverted_points, &inverted, 1, MPI_LONG_LONG, MPI_SUM, s.comm);
+    o.why = inverted > 0 ? "its increment inverts " + std::to_string(inverted) + " points (det F <= 0)"
+                         : "the residual is not finite";
     return o;
   }
 

@@ -15,6 +15,8 @@ BlockContext Scene::context(const SceneBlock& b, double dt) {
   c.fields = &fields;
   c.omega = &omega;
   c.dt = dt;
+  c.load_step = rate_dt > 0.0;
+  c.inverted_points = &inverted_points;
   return c;
 }
 
@@ -41,6 +43,7 @@ void Scene::set_current_position() {
 }
 
 void Scene::evaluate_internal_force(double dt, bool update_damage) {
+  inverted_points = 0;
   if (rate_dt > 0) {
     const double* x = fields.get(field::coordinates);
     const double* u = fields.get(field::displacement);

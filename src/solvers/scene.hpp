@@ -52,6 +52,9 @@ class Scene {
   // displacement increment of the step over this duration, v = (y - x - u) / rate_dt, and passes it
   // as the time step, so rate-form models (correspondence) see the load step as Peridigm's do.
   double rate_dt = 0;
+  // Points of this rank the last force evaluation of a load step found inverted (det F <= 0):
+  // the state is inadmissible (BlockContext::inverted_points).
+  long long inverted_points = 0;
   std::vector<double> horizon_of_cloud;  // every cloud point's horizon (contact needs ghosts')
   bool has_damage = false;
   bool has_body_force = false;
