@@ -1,0 +1,1 @@
+../../peridigm/NOX_QS/NOX_QS.g
