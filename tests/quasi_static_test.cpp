@@ -6,6 +6,7 @@
 #include <exodusII.h>
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -142,6 +143,69 @@ TEST(QuasiStatic, ConvergesAndCountsNewtonIterations) {
   ASSERT_EQ(rec.iterations.size(), 3u);
   EXPECT_EQ(rec.iterations[1], 0.0);  // nothing moves up to t = 1: the residual is exactly zero
   EXPECT_GT(rec.iterations[2], 0.0);
+}
+
+// A global variable's value at every record, by name (empty if absent).
+std::vector<double> global_series(const std::string& file, const std::string& name) {
+  int cpu = 8, io = 0;
+  float version = 0;
+  std::vector<double> series;
+  const int exo = ex_open(file.c_str(), EX_READ, &cpu, &io, &version);
+  if (exo < 0) return series;
+  int count = 0;
+  ex_get_variable_param(exo, EX_GLOBAL, &count);
+  const int records = static_cast<int>(ex_inquire_int(exo, EX_INQ_TIME));
+  for (int k = 1; k <= count; ++k) {
+    char var[MAX_STR_LENGTH + 1] = {0};
+    ex_get_variable_name(exo, EX_GLOBAL, k, var);
+    if (name != var) continue;
+    std::vector<double> values(count);
+    for (int r = 1; r <= records; ++r) {
+      ex_get_var(exo, r, EX_GLOBAL, 1, 1, count, values.data());
+      series.push_back(values[k - 1]);
+    }
+  }
+  ex_close(exo);
+  return series;
+}
+
+// Per load step, the linear iterations and the residual are Exodus globals too, the same numbers
+// as the log's line for the step.
+TEST(QuasiStatic, LinearIterationsAndResidualAreGlobalOutputs) {
+  TempDir dir;
+  std::string deck = replace_once(kDeck, "TOLERANCE", "1.0e-3");
+  deck = replace_once(deck, R"(<Parameter name="Nonlinear_Solver_Iterations" type="bool" value="true"/>)",
+                      R"(<Parameter name="Nonlinear_Solver_Iterations" type="bool" value="true"/>
+      <Parameter name="Linear_Solver_Iterations" type="bool" value="true"/>
+      <Parameter name="Residual_Norm" type="bool" value="true"/>
+      <Parameter name="Residual_Tolerance" type="bool" value="true"/>)");
+  kerf_test::write_file(dir.file("bar.xml"), deck);
+  const auto r = run_kerf({"bar.xml"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string key = "QuasiStatic: load step 2, t = 2: ";
+  const size_t at = r.err.find(key);
+  ASSERT_NE(at, std::string::npos) << r.err;
+  int newton = -1, linear = -1;
+  double residual = -1, tolerance = -1;
+  ASSERT_EQ(std::sscanf(r.err.c_str() + at + key.size(), "%d Newton iterations, %d linear iterations, residual %lf (tolerance %lf)",
+                        &newton, &linear, &residual, &tolerance),
+            4)
+      << r.err;
+  const std::string file = dir.file("bar.e");
+  const auto linear_out = global_series(file, "Linear_Solver_Iterations");
+  const auto residual_out = global_series(file, "Residual_Norm");
+  const auto tolerance_out = global_series(file, "Residual_Tolerance");
+  ASSERT_EQ(linear_out.size(), 3u);
+  ASSERT_EQ(residual_out.size(), 3u);
+  ASSERT_EQ(tolerance_out.size(), 3u);
+  EXPECT_EQ(linear_out[1], 0.0);  // nothing moves up to t = 1
+  EXPECT_EQ(residual_out[1], 0.0);
+  EXPECT_GT(linear, 0);
+  EXPECT_EQ(linear_out[2], static_cast<double>(linear));
+  EXPECT_NEAR(residual_out[2], residual, 1e-5 * residual);  // the log prints 6 digits
+  EXPECT_GT(residual_out[2], 0.0);
+  EXPECT_LE(residual_out[2], 1.0e-3);
+  EXPECT_EQ(tolerance_out[2], 1.0e-3);
 }
 
 TEST(QuasiStatic, AStepThatCannotConvergeStopsWithTheLastConvergedStepKept) {

@@ -660,6 +660,7 @@ void Simulation::run() {
   if (resume_) {
     rc.first_step = resume_->header.position.global_step - static_cast<int>(resume_->header.position.solver_step);
     rc.output_context.nonlinear_solver_iterations = resume_->header.position.nonlinear_iterations;
+    rc.output_context.linear_solver_iterations = resume_->header.position.linear_iterations;
   }
   for (size_t k = first_list; k < solvers_.size(); ++k) {
     rc.initial_time = solvers_[k].initial_time;

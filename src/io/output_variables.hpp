@@ -22,6 +22,9 @@ struct OutputContext {
   const long long* ids = nullptr;  // 1-based global ids of local points
   int rank = 0;
   long long nonlinear_solver_iterations = 0;  // Newton iterations so far (implicit solvers)
+  long long linear_solver_iterations = 0;     // linear (Krylov) iterations so far (implicit solvers)
+  double residual_norm = 0;       // the last converged step's residual measure (implicit solvers)
+  double residual_tolerance = 0;  // and the tolerance it met
 };
 
 struct OutputVariable {

@@ -220,6 +220,8 @@ void write_checkpoint(const std::string& file, const Scene& s, const RunPosition
     nc_write(nc_put_att_double(nc.id, NC_GLOBAL, "dt", NC_DOUBLE, 1, &pos.dt), "writing", tmp);
     nc_write(nc_put_att_longlong(nc.id, NC_GLOBAL, "nonlinear_iterations", NC_INT64, 1, &pos.nonlinear_iterations),
              "writing", tmp);
+    nc_write(nc_put_att_longlong(nc.id, NC_GLOBAL, "linear_iterations", NC_INT64, 1, &pos.linear_iterations), "writing",
+             tmp);
     nc_write(nc_put_att_longlong(nc.id, NC_GLOBAL, "points", NC_INT64, 1, &identity.points), "writing", tmp);
     nc_write(nc_put_att_longlong(nc.id, NC_GLOBAL, "bonds", NC_INT64, 1, &identity.bonds), "writing", tmp);
     put_text(nc.id, "mesh_fingerprint", hex(identity.mesh), tmp);
@@ -331,6 +333,9 @@ CheckpointHeader read_checkpoint_header(const std::string& file) {
   nc_read(nc_get_att_double(nc.id, NC_GLOBAL, "dt", &h.position.dt), "the header", file);
   nc_read(nc_get_att_longlong(nc.id, NC_GLOBAL, "nonlinear_iterations", &h.position.nonlinear_iterations), "the header",
           file);
+  // Checkpoints written before Linear_Solver_Iterations existed have no count: it restarts at 0.
+  if (nc_get_att_longlong(nc.id, NC_GLOBAL, "linear_iterations", &h.position.linear_iterations) != NC_NOERR)
+    h.position.linear_iterations = 0;
   nc_read(nc_get_att_longlong(nc.id, NC_GLOBAL, "points", &h.identity.points), "the header", file);
   nc_read(nc_get_att_longlong(nc.id, NC_GLOBAL, "bonds", &h.identity.bonds), "the header", file);
   try {

@@ -30,6 +30,7 @@ struct RunPosition {
   double time = 0;
   double dt = 0;                       // explicit solvers' time step (0 for load steps)
   long long nonlinear_iterations = 0;  // Newton iterations so far (the Nonlinear_Solver_Iterations output)
+  long long linear_iterations = 0;     // linear iterations so far (Linear_Solver_Iterations)
 };
 
 // What the checkpoint belongs to. Sections are the deck's top-level lists that define the

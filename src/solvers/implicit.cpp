@@ -74,7 +74,7 @@ class Implicit : public Solver {
     const long long first = rc.resume ? rc.resume->solver_step + 1 : 1;
     auto position = [&](long long step) {
       return RunPosition{rc.solver_index, step, rc.first_step + static_cast<int>(step), t0 + step * dt, dt,
-                         rc.output_context.nonlinear_solver_iterations};
+                         rc.output_context.nonlinear_solver_iterations, rc.output_context.linear_solver_iterations};
     };
     if (rc.first_solver && !rc.resume) {
       for (auto& c : s.conditions) c->apply_initial(bc, t0);
@@ -112,6 +112,7 @@ class Implicit : public Solver {
         for (int q = 0; q < n3; ++q) rhs[q] = prescribed[q] ? 0.0 : -vol[q / 3] * R[q] / bdt2;
         const LinearSolveResult lin = system.solve(rhs.data(), d.data());
         linear_total += lin.iterations;
+        rc.output_context.linear_solver_iterations += lin.iterations;
         ++iterations;
         if (!lin.converged)
           throw RunError("Implicit (" + path_ + "): the linear solve of step " + std::to_string(step) + " (time " +
@@ -130,6 +131,8 @@ class Implicit : public Solver {
                        "'Maximum Solver Iterations'.");
       for (int q = 0; q < n3; ++q) y[q] = x[q] + u[q];
       s.fields.advance_state();
+      rc.output_context.residual_norm = norm;
+      rc.output_context.residual_tolerance = tolerance_;
       const int global_step = rc.first_step + static_cast<int>(step);
       rc.write_outputs(global_step, t_new);
       if (log)

@@ -197,7 +197,7 @@ class QuasiStatic : public Solver {
     }
     auto position = [&](double t_now) {
       return RunPosition{rc.solver_index, converged_steps, rc.first_step + converged_steps, t_now, 0.0,
-                         rc.output_context.nonlinear_solver_iterations};
+                         rc.output_context.nonlinear_solver_iterations, rc.output_context.linear_solver_iterations};
     };
     // Peridigm starts quasi-statics at rest (a resumed one keeps its last step's rate); with
     // Initialize Predictor From Previous Solver, the previous list's final velocity becomes the
@@ -260,6 +260,7 @@ class QuasiStatic : public Solver {
       const StepOutcome step =
           std::isfinite(measure) ? solve_step(s, rc, system, t, du, prescribed, r, measure, tolerance) : inadmissible_start(s, measure);
       rc.output_context.nonlinear_solver_iterations += step.iterations;
+      rc.output_context.linear_solver_iterations += step.linear;
       linear_total += step.linear;
       measure = step.measures.back();
       if (!step.converged) {
@@ -321,6 +322,8 @@ class QuasiStatic : public Solver {
       for (int q = 0; q < n3; ++q) y[q] = x[q] + u[q];
       s.compute_acceleration(t);
       s.fields.advance_state();
+      rc.output_context.residual_norm = measure;
+      rc.output_context.residual_tolerance = tolerance;
       ++converged_steps;
       const int global_step = rc.first_step + converged_steps;
       rc.write_outputs(global_step, t);

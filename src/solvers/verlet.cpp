@@ -80,7 +80,7 @@ class Verlet : public Solver {
     }
     auto position = [&](long long step) {
       return RunPosition{rc.solver_index, step, rc.first_step + static_cast<int>(step), t0 + step * dt, dt,
-                         rc.output_context.nonlinear_solver_iterations};
+                         rc.output_context.nonlinear_solver_iterations, rc.output_context.linear_solver_iterations};
     };
     Progress progress(rc.quiet || s.rank != 0, nsteps, static_cast<double>(s.global_bonds));
     if (s.rank == 0 && !rc.quiet)
