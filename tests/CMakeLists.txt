@@ -4,7 +4,7 @@ file(GLOB KERF_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.c
 # test_main.cpp holds main(): MPI/Kokkos are started lazily by the tests that need them
 # (kerf_test::ensure_mpi), so the binary links GTest::gtest, not GTest::gtest_main.
 add_executable(kerf_unit_tests ${CMAKE_CURRENT_SOURCE_DIR}/test_main.cpp ${KERF_UNIT_TESTS})
-target_link_libraries(kerf_unit_tests PRIVATE kerf_lib GTest::gtest)
+target_link_libraries(kerf_unit_tests PRIVATE kerf_lib kerf_diff_lib GTest::gtest)  # kerf_diff_lib: its Exodus reader
 target_include_directories(kerf_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # End-to-end tests run the kerf executable and read files of the source tree.
 target_compile_definitions(kerf_unit_tests PRIVATE KERF_EXE="$<TARGET_FILE:kerf>"

@@ -1,9 +1,9 @@
 // End to end: the QuasiStatic solver's load steps, its Nonlinear_Solver_Iterations output, and a
 // run that cannot converge: it halves the failing step as often as allowed, then stops with exit
 // code 3, the residual history in the message, and the outputs holding the last converged step.
+#include "exodus_reader.hpp"
 #include "test_support.hpp"
 
-#include <exodusII.h>
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -101,34 +101,29 @@ const char* kDeck = R"(<ParameterList>
 </ParameterList>
 )";
 
+// A variable's values at every record, by name, from the comparator's reader (empty if absent).
+std::vector<std::vector<double>> series(const std::vector<kerf::diff::Variable>& vars, const std::string& name) {
+  for (const auto& v : vars)
+    if (v.name == name) return v.values;
+  return {};
+}
+
 struct Records {
   std::vector<double> times, iterations;  // per record: time, Nonlinear_Solver_Iterations
   std::vector<double> last_displacement_x;  // DisplacementX of the last record
 };
 
+// Read with the comparator's reader; a missing or unreadable file gives empty records.
 Records read_records(const std::string& file) {
-  int cpu = 8, io = 0;
-  float version = 0;
   Records r;
-  const int exo = ex_open(file.c_str(), EX_READ, &cpu, &io, &version);
-  if (exo < 0) return r;
-  const int n = static_cast<int>(ex_inquire_int(exo, EX_INQ_TIME));
-  r.times.resize(n);
-  if (n > 0) ex_get_all_times(exo, r.times.data());
-  int globals = 0;
-  ex_get_variable_param(exo, EX_GLOBAL, &globals);
-  std::vector<double> values(globals);
-  for (int k = 1; k <= n && globals > 0; ++k) {
-    ex_get_var(exo, k, EX_GLOBAL, 1, 1, globals, values.data());
-    r.iterations.push_back(values[0]);
+  try {
+    const kerf::diff::ExodusData d = kerf::diff::read_exodus(file);
+    r.times = d.times;
+    for (const auto& record : series(d.global, "Nonlinear_Solver_Iterations")) r.iterations.push_back(record.at(0));
+    const auto ux = series(d.nodal, "DisplacementX");
+    if (!ux.empty()) r.last_displacement_x = ux.back();
+  } catch (const kerf::diff::ExodusError&) {
   }
-  int nodes = static_cast<int>(ex_inquire_int(exo, EX_INQ_NODES)), nodal = 0;
-  ex_get_variable_param(exo, EX_NODAL, &nodal);
-  if (n > 0 && nodal > 0) {
-    r.last_displacement_x.resize(nodes);
-    ex_get_var(exo, n, EX_NODAL, 1, 1, nodes, r.last_displacement_x.data());
-  }
-  ex_close(exo);
   return r;
 }
 
@@ -145,28 +140,10 @@ TEST(QuasiStatic, ConvergesAndCountsNewtonIterations) {
   EXPECT_GT(rec.iterations[2], 0.0);
 }
 
-// A global variable's value at every record, by name (empty if absent).
 std::vector<double> global_series(const std::string& file, const std::string& name) {
-  int cpu = 8, io = 0;
-  float version = 0;
-  std::vector<double> series;
-  const int exo = ex_open(file.c_str(), EX_READ, &cpu, &io, &version);
-  if (exo < 0) return series;
-  int count = 0;
-  ex_get_variable_param(exo, EX_GLOBAL, &count);
-  const int records = static_cast<int>(ex_inquire_int(exo, EX_INQ_TIME));
-  for (int k = 1; k <= count; ++k) {
-    char var[MAX_STR_LENGTH + 1] = {0};
-    ex_get_variable_name(exo, EX_GLOBAL, k, var);
-    if (name != var) continue;
-    std::vector<double> values(count);
-    for (int r = 1; r <= records; ++r) {
-      ex_get_var(exo, r, EX_GLOBAL, 1, 1, count, values.data());
-      series.push_back(values[k - 1]);
-    }
-  }
-  ex_close(exo);
-  return series;
+  std::vector<double> out;
+  for (const auto& record : series(kerf::diff::read_exodus(file).global, name)) out.push_back(record.at(0));
+  return out;
 }
 
 // Per load step, the linear iterations and the residual are Exodus globals too, the same numbers
@@ -362,27 +339,10 @@ TEST(QuasiStatic, PredictorFromThePreviousSolverList) {
                            << without << " without";
 }
 
-// The last record's values of an element variable, by name (block 1), empty if absent.
+// The last record's values of an element variable, by name (empty if absent).
 std::vector<double> last_element_variable(const std::string& file, const std::string& name) {
-  int cpu = 8, io = 0;
-  float version = 0;
-  std::vector<double> values;
-  const int exo = ex_open(file.c_str(), EX_READ, &cpu, &io, &version);
-  if (exo < 0) return values;
-  int count = 0;
-  ex_get_variable_param(exo, EX_ELEM_BLOCK, &count);
-  const int records = static_cast<int>(ex_inquire_int(exo, EX_INQ_TIME));
-  int block_id = 0;
-  ex_get_ids(exo, EX_ELEM_BLOCK, &block_id);
-  for (int k = 1; k <= count; ++k) {
-    char var[MAX_STR_LENGTH + 1] = {0};
-    ex_get_variable_name(exo, EX_ELEM_BLOCK, k, var);
-    if (name != var) continue;
-    values.resize(static_cast<size_t>(ex_inquire_int(exo, EX_INQ_ELEM)));
-    ex_get_var(exo, records, EX_ELEM_BLOCK, k, block_id, static_cast<int64_t>(values.size()), values.data());
-  }
-  ex_close(exo);
-  return values;
+  const auto values = series(kerf::diff::read_exodus(file).element, name);
+  return values.empty() ? std::vector<double>{} : values.back();
 }
 
 // A load step whose increment inverts points (det F <= 0) is halved: its state is inadmissible.
