@@ -231,6 +231,16 @@ add_test(NAME regression.orthogonal_cutting.coarse
          COMMAND bash -c "py=python3; [ -x /usr/bin/python3 ] && py=/usr/bin/python3; \"$py\" '${CMAKE_SOURCE_DIR}/input_decks/orthogonal_cutting/cutting.py' --variant coarse --h 0.10 --run --check 0.2 --kerf '$<TARGET_FILE:kerf>' --out '${CMAKE_CURRENT_BINARY_DIR}/runs/orthogonal_cutting/coarse'")
 set_tests_properties(regression.orthogonal_cutting.coarse PROPERTIES LABELS "regression;correspondence" TIMEOUT 900)
 
+# LCM disc cutter (issue 5), the suite-sized variant: narrow-coarse (dx = 10 mm, 1,440 points,
+# about 50 s on 2 ranks) at p = 6 mm with the paper's critical stretch. The sweep command runs end
+# to end; every force sample is finite, the rolling/normal ratio is of the CSM's order, the side
+# force keeps the symmetry, and the mean normal force stays within [600, 1200] kN: Kerf's own
+# 826 kN (serial) and 891 kN (2 ranks), a regression band, not a physical one (at this spacing the
+# force is 4 times the CSM band: input_decks/lcm_disc_cutter/README.md).
+add_test(NAME regression.lcm_disc_cutter.narrow_coarse
+         COMMAND bash -c "py=python3; [ -x /usr/bin/python3 ] && py=/usr/bin/python3; \"$py\" '${CMAKE_SOURCE_DIR}/input_decks/lcm_disc_cutter/lcm.py' --variant narrow-coarse --pen 6 --speed 10 --np 2 --no-plot --check 600 1200 --kerf '$<TARGET_FILE:kerf>' --out '${CMAKE_CURRENT_BINARY_DIR}/runs/lcm_disc_cutter/narrow_coarse'")
+set_tests_properties(regression.lcm_disc_cutter.narrow_coarse PROPERTIES LABELS "regression;tools" PROCESSORS 2 TIMEOUT 600)
+
 # Rigid tools: reactions against mechanics (weight on a floor, rolling vs sliding friction).
 add_test(NAME regression.tools.mechanics
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/run_tools.sh $<TARGET_FILE:kerf> ${KERF_MPIEXEC}

@@ -3,7 +3,7 @@
 force history (Kerf's lcm_Disc.csv) to mean normal and rolling forces over the steady part of the
 cut, and plots them against penetration beside the CSM-model band of ../../../shared/REFERENCE.md.
 
-  /usr/bin/python3 lcm.py [--variant tiny|coarse|medium|full|narrow-coarse|narrow-medium|narrow-full] [--pen 3 4 6 7] [--speed 10]
+  /usr/bin/python3 lcm.py [--variant tiny|coarse|medium|full|narrow-coarse|narrow-medium|narrow-full] [--pen 3 4 6 7] [--speed 5]
                  [--kerf build/kerf] [--np 1] [--out results/coarse]
                  [--damage tension|tension-compression|none] [--no-plot | --plot-only]
 
@@ -53,7 +53,10 @@ def energy_scaled_stretch(s_c, horizon):
     return s_c * math.sqrt(PAPER_HORIZON / horizon)
 
 
-def deck(variant, pen_mm, speed, damage, scaling="fixed"):
+MATERIALS = {"lps": "Elastic", "pals": "Pals"}  # --material: the deck's Material Model
+
+
+def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, material="lps"):
     v = VARIANTS[variant]
     dx = v["dx"]
     horizon = 3.2 * dx  # the paper's delta / dx (16 mm / 5 mm), kept at every spacing
@@ -62,6 +65,7 @@ def deck(variant, pen_mm, speed, damage, scaling="fixed"):
     x0 = -chord - dx              # the disc starts just clear of the block
     travel = v["lx"] + 2 * chord + dx
     text = open(os.path.join(HERE, "lcm_template.yaml")).read()
+    text = text.replace('Material Model: "Elastic"', 'Material Model: "%s"' % MATERIALS[material])
     nx, ny, nz = (round(v[k] / dx) for k in ("lx", "ly", "lz"))
     subs = {
         "DAMAGE\n": DAMAGE[damage] or "", "HALFLY": repr(v["ly"] / 2), "HALFDX": repr(dx / 2),
@@ -71,10 +75,15 @@ def deck(variant, pen_mm, speed, damage, scaling="fixed"):
         "PEN": repr(p), "SPEED": repr(speed), "X0": repr(x0), "FINAL": repr(travel / speed),
         "KPEN": "%.3e" % (10 * 29.8e9 / dx ** 2), "OUTFREQ": str(v["outfreq"]),
     }
+    if compressive is not None and damage == "tension-compression":
+        subs["DAMAGE\n"] = subs["DAMAGE\n"].replace("Compressive Stretch: 0.01\n", "Compressive Stretch: %.6g\n" % compressive)
     if scaling == "energy" and DAMAGE[damage]:
-        for s_c in ("0.0022", "0.01"):
-            scaled = energy_scaled_stretch(float(s_c), horizon)
-            subs["DAMAGE\n"] = subs["DAMAGE\n"].replace("Stretch: %s\n" % s_c, "Stretch: %.6g\n" % scaled)
+        lines = subs["DAMAGE\n"].split("\n")
+        for k, line in enumerate(lines):
+            if "Stretch: " in line:
+                name, value = line.split(": ")
+                lines[k] = "%s: %.6g" % (name, energy_scaled_stretch(float(value), horizon))
+        subs["DAMAGE\n"] = "\n".join(lines)
     if DAMAGE[damage] is None:
         text = text.replace("  Damage Models:\nDAMAGE", "").replace('      Damage Model: "Rock Failure"\n', "")
         del subs["DAMAGE\n"]
@@ -103,13 +112,23 @@ def main():
     a = argparse.ArgumentParser()
     a.add_argument("--variant", default="coarse", choices=sorted(VARIANTS))
     a.add_argument("--pen", type=float, nargs="+", default=[3, 4, 6, 7])
-    a.add_argument("--speed", type=float, default=10.0)
+    # 5 m/s: the speed below which the forces no longer depend on it (README, "Cutting speed");
+    # the convergence runs of the README used 10 m/s, which gives 25 % more.
+    a.add_argument("--speed", type=float, default=5.0)
     a.add_argument("--kerf", default=os.path.join(HERE, "..", "..", "build", "kerf"))
     a.add_argument("--np", type=int, default=1)
     a.add_argument("--damage", default="tension", choices=sorted(DAMAGE))
     a.add_argument("--stretch-scaling", default="fixed", choices=["fixed", "energy"],
                    help="fixed: the paper's critical stretch at every spacing; energy: scaled with the horizon so "
                         "that the fracture energy stays the paper's (s_c sqrt(16 mm / delta))")
+    a.add_argument("--material", default="lps", choices=sorted(MATERIALS),
+                   help="lps: LPS ('Elastic', surface softening); pals: PALS (the paper's, no surface effect)")
+    a.add_argument("--compressive-stretch", type=float, default=None,
+                   help="tension-compression: the critical compressive stretch (default 0.01)")
+    a.add_argument("--check", nargs=2, type=float, metavar=("LOW_KN", "HIGH_KN"),
+                   help="exit 1 unless, at every penetration, every force sample is finite, the mean normal force "
+                        "is within [LOW, HIGH] kN, the rolling/normal ratio within [0.02, 0.5] and the side "
+                        "force's median within 5%% of the normal force (it is zero by symmetry)")
     a.add_argument("--out", default=None)
     a.add_argument("--no-plot", action="store_true")
     a.add_argument("--plot-only", action="store_true", help="plot OUT/sweep.csv and the runs' histories again")
@@ -128,7 +147,8 @@ def main():
     for pen in args.pen:
         run = os.path.join(out, "p%g" % pen)
         os.makedirs(run, exist_ok=True)
-        text, x0, travel = deck(args.variant, pen, args.speed, args.damage, args.stretch_scaling)
+        text, x0, travel = deck(args.variant, pen, args.speed, args.damage, args.stretch_scaling, args.compressive_stretch,
+                                args.material)
         open(os.path.join(run, "lcm.yaml"), "w").write(text)
         cmd = [os.path.abspath(args.kerf), "lcm.yaml", "--quiet"]
         if args.np > 1:
@@ -140,6 +160,7 @@ def main():
             sys.exit("kerf failed for p = %g mm:\n%s" % (pen, r.stderr))
         rows = list(csv.DictReader(open(os.path.join(run, "lcm_Disc.csv"))))
         histories[pen] = rows
+        finite = all(math.isfinite(float(x[k])) for x in rows for k in ("normal", "rolling", "side"))
         s = steady(rows, x0, travel, args.speed, v["lx"])
         n_mean, n_std = stats([float(x["normal"]) / 1000 for x in s])
         r_mean, r_std = stats([float(x["rolling"]) / 1000 for x in s])
@@ -147,7 +168,8 @@ def main():
         # of several MN that would swamp a mean of a force that is zero by symmetry.
         side = sorted(float(x["side"]) / 1000 for x in s)[len(s) // 2]
         results.append(dict(penetration_mm=pen, normal_kN=n_mean, normal_std_kN=n_std, rolling_kN=r_mean,
-                            rolling_std_kN=r_std, side_kN=side, samples=len(s), wall_s=round(wall, 1)))
+                            rolling_std_kN=r_std, side_kN=side, samples=len(s), wall_s=round(wall, 1),
+                            finite=int(finite)))
         print("p = %g mm: normal %.1f +- %.1f kN, rolling %.2f +- %.2f kN, side (median) %.2f kN (%d samples, %.0f s)"
               % (pen, n_mean, n_std, r_mean, r_std, side, len(s), wall), flush=True)
     with open(os.path.join(out, "sweep.csv"), "w", newline="") as f:
@@ -156,6 +178,24 @@ def main():
         w.writerows(results)
     if not args.no_plot:
         plot(results, histories, out, args, v)
+    if args.check and not check(results, *args.check):
+        sys.exit(1)
+
+
+def check(results, low, high):
+    """The suite's check of a sweep: finite forces, the mean normal force in a band, a rolling/normal
+    ratio of the CSM's order and a side force that keeps the symmetry."""
+    ok = True
+    for r in results:
+        ratio = r["rolling_kN"] / r["normal_kN"] if r["normal_kN"] > 0 else float("nan")
+        tests = [("finite forces", r["finite"] == 1),
+                 ("normal %.1f kN in [%g, %g]" % (r["normal_kN"], low, high), low <= r["normal_kN"] <= high),
+                 ("rolling/normal %.3f in [0.02, 0.5]" % ratio, 0.02 <= ratio <= 0.5),
+                 ("|side| %.2f kN <= 5%% of normal" % abs(r["side_kN"]), abs(r["side_kN"]) <= 0.05 * r["normal_kN"])]
+        for name, passed in tests:
+            print("check p = %g mm: %s: %s" % (r["penetration_mm"], name, "PASS" if passed else "FAIL"))
+            ok = ok and passed
+    return ok
 
 
 def plot(results, histories, out, args, v):
