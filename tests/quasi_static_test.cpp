@@ -108,6 +108,18 @@ std::vector<std::vector<double>> series(const std::vector<kerf::diff::Variable>&
   return {};
 }
 
+// kDeck (or a variant) with its material's model line replaced by these lines.
+std::string with_material(const std::string& deck, const std::string& lines) {
+  return replace_once(deck, R"(<Parameter name="Material Model" type="string" value="Elastic"/>)", lines);
+}
+
+// kDeck (or a variant) writing these output variables too.
+std::string with_outputs(const std::string& deck, const std::vector<std::string>& names) {
+  std::string lines = R"(<Parameter name="Nonlinear_Solver_Iterations" type="bool" value="true"/>)";
+  for (const auto& n : names) lines += "\n      <Parameter name=\"" + n + "\" type=\"bool\" value=\"true\"/>";
+  return replace_once(deck, R"(<Parameter name="Nonlinear_Solver_Iterations" type="bool" value="true"/>)", lines);
+}
+
 struct Records {
   std::vector<double> times, iterations;  // per record: time, Nonlinear_Solver_Iterations
   std::vector<double> last_displacement_x;  // DisplacementX of the last record
@@ -151,11 +163,7 @@ std::vector<double> global_series(const std::string& file, const std::string& na
 TEST(QuasiStatic, LinearIterationsAndResidualAreGlobalOutputs) {
   TempDir dir;
   std::string deck = replace_once(kDeck, "TOLERANCE", "1.0e-3");
-  deck = replace_once(deck, R"(<Parameter name="Nonlinear_Solver_Iterations" type="bool" value="true"/>)",
-                      R"(<Parameter name="Nonlinear_Solver_Iterations" type="bool" value="true"/>
-      <Parameter name="Linear_Solver_Iterations" type="bool" value="true"/>
-      <Parameter name="Residual_Norm" type="bool" value="true"/>
-      <Parameter name="Residual_Tolerance" type="bool" value="true"/>)");
+  deck = with_outputs(deck, {"Linear_Solver_Iterations", "Residual_Norm", "Residual_Tolerance"});
   kerf_test::write_file(dir.file("bar.xml"), deck);
   const auto r = run_kerf({"bar.xml"}, dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -355,12 +363,9 @@ TEST(QuasiStatic, ALoadStepThatInvertsPointsIsHalvedNotReleased) {
   // again and a third halving exceeds the limit of 2.
   std::string deck = replace_once(kDeck, "TOLERANCE", "1.0e-6");  // above the round-off of F = I at rest
   deck = replace_once(deck, "else{value=0.001;}", "else{value=-0.035;}");
-  deck = replace_once(deck, R"(<Parameter name="Material Model" type="string" value="Elastic"/>)",
-                      R"(<Parameter name="Material Model" type="string" value="Elastic Correspondence"/>
+  deck = with_material(deck, R"(<Parameter name="Material Model" type="string" value="Elastic Correspondence"/>
       <Parameter name="Hourglass Coefficient" type="double" value="0.02"/>)");
-  deck = replace_once(deck, R"(<Parameter name="Nonlinear_Solver_Iterations" type="bool" value="true"/>)",
-                      R"(<Parameter name="Nonlinear_Solver_Iterations" type="bool" value="true"/>
-      <Parameter name="Correspondence_Released" type="bool" value="true"/>)");
+  deck = with_outputs(deck, {"Correspondence_Released"});
   kerf_test::write_file(dir.file("bar.xml"), deck);
   const auto r = run_kerf({"bar.xml"}, dir.path());
   EXPECT_EQ(r.exit_code, 3) << r.err;
@@ -382,8 +387,7 @@ TEST(QuasiStatic, AFailedLoadStepLeavesNoDuctileDamage) {
   std::string deck = replace_once(kDeck, "TOLERANCE", "1.0e-6");
   deck = replace_once(deck, R"(<Parameter name="Maximum Solver Iterations" type="int" value="3"/>)",
                       R"(<Parameter name="Maximum Solver Iterations" type="int" value="1"/>)");
-  deck = replace_once(deck, R"(<Parameter name="Material Model" type="string" value="Elastic"/>)",
-                      R"(<Parameter name="Material Model" type="string" value="Elastic Plastic Correspondence"/>
+  deck = with_material(deck, R"(<Parameter name="Material Model" type="string" value="Elastic Plastic Correspondence"/>
       <Parameter name="Hourglass Coefficient" type="double" value="0.02"/>
       <Parameter name="Yield Stress" type="double" value="150.0e6"/>)");
   deck = replace_once(deck, R"(<Parameter name="Material" type="string" value="steel"/>)",
@@ -398,9 +402,7 @@ TEST(QuasiStatic, AFailedLoadStepLeavesNoDuctileDamage) {
     </ParameterList>
   </ParameterList>
   <ParameterList name="Boundary Conditions">)");
-  deck = replace_once(deck, R"(<Parameter name="Nonlinear_Solver_Iterations" type="bool" value="true"/>)",
-                      R"(<Parameter name="Nonlinear_Solver_Iterations" type="bool" value="true"/>
-      <Parameter name="Ductile_Damage" type="bool" value="true"/>)");
+  deck = with_outputs(deck, {"Ductile_Damage"});
   kerf_test::write_file(dir.file("bar.xml"), deck);
   const auto r = run_kerf({"bar.xml"}, dir.path());
   EXPECT_EQ(r.exit_code, 3) << r.err;
