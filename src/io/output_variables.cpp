@@ -166,37 +166,15 @@ OutputVariable strain_energy() {
   return v;
 }
 
-// Peridigm's counter of nonlinear (Newton) iterations taken so far; 0 under explicit solvers.
-OutputVariable nonlinear_solver_iterations() {
-  OutputVariable v;
-  v.name = "Nonlinear_Solver_Iterations";
-  v.kind = Kind::Global;
-  v.doc = "Newton iterations taken by the implicit solvers so far (0 for explicit solvers)";
-  v.compute = [](const OutputContext& c, double* out) {
-    *out = c.rank == 0 ? static_cast<double>(c.nonlinear_solver_iterations) : 0.0;  // summed over ranks
-  };
-  return v;
-}
-
-// The implicit solvers' linear iterations and the residual of the last converged step.
-OutputVariable linear_solver_iterations() {
-  OutputVariable v;
-  v.name = "Linear_Solver_Iterations";
-  v.kind = Kind::Global;
-  v.doc = "linear (Krylov) iterations taken by the implicit solvers so far, those of halved attempts included (0 "
-          "for explicit solvers); consecutive records differ by a load step's count at Output Frequency 1";
-  v.compute = [](const OutputContext& c, double* out) {
-    *out = c.rank == 0 ? static_cast<double>(c.linear_solver_iterations) : 0.0;
-  };
-  return v;
-}
-
-OutputVariable residual_global(const char* name, double OutputContext::*member, const char* doc) {
+// A global the implicit solvers keep in the OutputContext (rank 0 writes it; globals are summed
+// over ranks).
+template <class Member>
+OutputVariable solver_global(const char* name, Member OutputContext::*member, const char* doc) {
   OutputVariable v;
   v.name = name;
   v.kind = Kind::Global;
   v.doc = doc;
-  v.compute = [member](const OutputContext& c, double* out) { *out = c.rank == 0 ? c.*member : 0.0; };
+  v.compute = [member](const OutputContext& c, double* out) { *out = c.rank == 0 ? static_cast<double>(c.*member) : 0.0; };
   return v;
 }
 
@@ -221,14 +199,19 @@ KERF_REGISTER_OUTPUT(damage())
 KERF_REGISTER_OUTPUT(kinetic_energy())
 KERF_REGISTER_OUTPUT(point_kinetic_energy())
 KERF_REGISTER_OUTPUT(strain_energy())
-KERF_REGISTER_OUTPUT(nonlinear_solver_iterations())
-KERF_REGISTER_OUTPUT(linear_solver_iterations())
-KERF_REGISTER_OUTPUT(residual_global("Residual_Norm", &OutputContext::residual_norm,
-                                     "residual of the last converged load step or implicit step: QuasiStatic's |r|_2 + "
-                                     "20 |r|_inf and NOXQuasiStatic's |r|_2 of r = V (f + b) (N), Implicit's |r|_2 of "
-                                     "Peridigm's r = beta dt^2 (rho a - f - b) (m); 0 before the first"))
-KERF_REGISTER_OUTPUT(residual_global("Residual_Tolerance", &OutputContext::residual_tolerance,
-                                     "the tolerance that step met, in Residual_Norm's units: the Absolute "
-                                     "Tolerance, or the Relative Tolerance times that step's reactions"))
+// Peridigm's counter of nonlinear (Newton) iterations taken so far; 0 under explicit solvers.
+KERF_REGISTER_OUTPUT(solver_global("Nonlinear_Solver_Iterations", &OutputContext::nonlinear_solver_iterations,
+                                   "Newton iterations taken by the implicit solvers so far (0 for explicit solvers)"))
+KERF_REGISTER_OUTPUT(solver_global("Linear_Solver_Iterations", &OutputContext::linear_solver_iterations,
+                                   "linear (Krylov) iterations taken by the implicit solvers so far, those of halved "
+                                   "attempts included (0 for explicit solvers); consecutive records differ by a load "
+                                   "step's count at Output Frequency 1"))
+KERF_REGISTER_OUTPUT(solver_global("Residual_Norm", &OutputContext::residual_norm,
+                                   "residual of the last converged load step or implicit step: QuasiStatic's |r|_2 + "
+                                   "20 |r|_inf and NOXQuasiStatic's |r|_2 of r = V (f + b) (N), Implicit's |r|_2 of "
+                                   "Peridigm's r = beta dt^2 (rho a - f - b) (m); 0 before the first"))
+KERF_REGISTER_OUTPUT(solver_global("Residual_Tolerance", &OutputContext::residual_tolerance,
+                                   "the tolerance that step met, in Residual_Norm's units: the Absolute "
+                                   "Tolerance, or the Relative Tolerance times that step's reactions"))
 
 }  // namespace kerf

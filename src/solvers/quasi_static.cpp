@@ -64,6 +64,38 @@ double step_residual(Scene& s, RunControl& rc, double t, const double* du, const
   return std::isfinite(m) ? m : INFINITY;
 }
 
+// The state a load step starts from, which a retried (halved) attempt is put back to: the bond
+// damage and the fields models carry in place from step to step (FieldSpec::history); the
+// two-state fields' N+1, which the failed attempt's last trial left behind and a damage model
+// reads before the next force evaluation rewrites it, is reset from N.
+class StepStart {
+ public:
+  explicit StepStart(Scene& s) : s_(s), history_fields_(s.fields.history_names()), history_(history_fields_.size()) {}
+  void save() {
+    if (s_.fields.has_bond_field(field::bond_damage)) {
+      const float* d = s_.fields.bond(field::bond_damage);
+      damage_.assign(d, d + s_.local_bonds());
+    }
+    const size_t n = static_cast<size_t>(s_.dec.num_local);
+    for (size_t h = 0; h < history_fields_.size(); ++h) {
+      const double* f = s_.fields.get(history_fields_[h]);
+      history_[h].assign(f, f + n * s_.fields.spec(history_fields_[h]).components);
+    }
+  }
+  void restore() {
+    s_.fields.revert_state();
+    if (!damage_.empty()) std::copy(damage_.begin(), damage_.end(), s_.fields.bond(field::bond_damage));
+    for (size_t h = 0; h < history_fields_.size(); ++h)
+      std::copy(history_[h].begin(), history_[h].end(), s_.fields.get(history_fields_[h]));
+  }
+
+ private:
+  Scene& s_;
+  const std::vector<std::string> history_fields_;
+  std::vector<float> damage_;
+  std::vector<std::vector<double>> history_;
+};
+
 // How one attempt at a load step went: the measure before the first iteration and after each.
 struct StepOutcome {
   bool converged = false;
@@ -217,13 +249,7 @@ class QuasiStatic : public Solver {
     std::vector<double> du(n3), r(n3), rate(use_previous_rate ? previous_rate : std::vector<double>(v, v + n3)),
         trial(n3);
     std::vector<char> prescribed(n3);
-    std::vector<float> saved_damage;
-    const bool has_damage_field = s.fields.has_bond_field(field::bond_damage);
-    // Fields carried in place from step to step (FieldSpec::history): saved with the bond damage,
-    // restored when a step is retried.
-    const std::vector<std::string> history_fields = s.fields.history_names();
-    std::vector<std::vector<double>> saved_history(history_fields.size());
-    const size_t num_local = static_cast<size_t>(s.dec.num_local);
+    StepStart step_start(s);
     int cuts_total = 0, cuts_this_step = 0;
     long long linear_total = 0;
     std::string history;  // residual histories of the attempts of the current load step
@@ -235,14 +261,7 @@ class QuasiStatic : public Solver {
     for (size_t k = 1; k < times.size(); ++k) {
       const double t = times[k], dt = t - t_prev;
       s.rate_dt = dt;
-      if (has_damage_field) {
-        const float* d = s.fields.bond(field::bond_damage);
-        saved_damage.assign(d, d + s.local_bonds());
-      }
-      for (size_t h = 0; h < history_fields.size(); ++h) {
-        const double* f = s.fields.get(history_fields[h]);
-        saved_history[h].assign(f, f + num_local * s.fields.spec(history_fields[h]).components);
-      }
+      if (cuts_this_step == 0) step_start.save();  // a retry starts from the state restored into it
       // Prescribed increments; the free DOFs start from the last step's rate.
       std::fill(du.begin(), du.end(), 0.0);
       std::fill(prescribed.begin(), prescribed.end(), 0);
@@ -267,13 +286,7 @@ class QuasiStatic : public Solver {
         const std::string& why = step.why;
         history += (history.empty() ? "" : "; ") + ("[" + fmt6(t_prev) + " -> " + fmt6(t) + "] ") +
                    join_measures(step.measures) + " (" + why + ")";
-        // Back to the last converged state: bond damage, the fields carried in place, and the
-        // two-state fields' N+1 (which the failed attempt's last trial state left behind and a
-        // damage model reads before the next force evaluation rewrites it).
-        s.fields.revert_state();
-        if (has_damage_field) std::copy(saved_damage.begin(), saved_damage.end(), s.fields.bond(field::bond_damage));
-        for (size_t h = 0; h < history_fields.size(); ++h)
-          std::copy(saved_history[h].begin(), saved_history[h].end(), s.fields.get(history_fields[h]));
+        step_start.restore();  // back to the last converged state
         ++cuts_this_step, ++cuts_total;
         if (cuts_this_step > max_cuts_per_step_ || cuts_total > max_cuts_total_) {
           s.set_current_position();
