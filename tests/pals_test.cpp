@@ -43,13 +43,13 @@ Body make_body(const std::vector<std::array<double, 3>>& pts, const std::vector<
   return b;
 }
 
-// n^3 lattice, spacing 1, unit volumes, spherical horizon.
-Body lattice(int n, double horizon) {
+// n^3 lattice, spacing dx, volumes dx^3, spherical horizon (in units of dx).
+Body lattice(int n, double horizon, double dx = 1.0) {
   std::vector<std::array<double, 3>> pts;
   for (int k = 0; k < n; ++k)
     for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) pts.push_back({double(i), double(j), double(k)});
-  return make_body(pts, std::vector<double>(pts.size(), 1.0), horizon);
+      for (int i = 0; i < n; ++i) pts.push_back({dx * i, dx * j, dx * k});
+  return make_body(pts, std::vector<double>(pts.size(), dx * dx * dx), horizon * dx);
 }
 
 struct PalsState {
@@ -414,5 +414,86 @@ TEST(PalsKernels, TooFewSurvivingBondsFallBackToLeastSquares) {
   for (int k = 0; k < 6; ++k) {
     EXPECT_EQ(lambda[k], 0.0);
     EXPECT_EQ(tau[k], 0.0);
+  }
+}
+
+TEST(PalsKernels, DamagedNeighborhoodsRecomputeUnlessTheirInfluenceBlowsUp) {
+  // The centre point of a 9^3 lattice at dx = 1 cm in SI units (delta = 3.015 dx; the trial
+  // functions 1 are then small against the multipliers' part, as in a real deck), left with the
+  // bonds of a half space, a quarter space or an octant (a crack face, an edge, a corner through
+  // its neighborhood): the surviving bonds' multipliers are admissible, the point is recomputed
+  // and its moment conditions hold. Left with the bonds in a 40- or 60-degree cone (a fragment's
+  // tip) or in a belt (every bond within 45 degrees of x broken), the surviving bonds' multipliers
+  // would make sigma negative on some bond (measured: -19, -35 and -1.95 times the intact largest;
+  // an indefinite deviatoric energy) or raise it 23-35 times: the point keeps its intact
+  // multipliers, its sigma stays positive on the surviving bonds and its weighted volume is their
+  // share.
+  const double dx = 0.01, horizon = 3.015 * dx;
+  Body b = lattice(9, 3.015, dx);
+  const int c = 4 + 9 * (4 + 9 * 4);
+  const PalsState intact = reference(b, nullptr, kOne, kOne);
+  const pals::InfluenceRange whole = pals::influence_range(c, b.offsets.data(), b.neighbors.data(), b.x.data(), nullptr,
+                                                           horizon, kOne, kOne, &intact.lambda[6 * c], &intact.tau[6 * c]);
+  struct Case {
+    const char* name;
+    double cone_deg;  // 0: the half/quarter/octant below
+    int octants;      // bonds kept with a <= 0, and b <= 0, and c <= 0 for 1, 2, 3
+    pals::Solve expected;
+  };
+  const Case cases[] = {{"half space", 0, 1, pals::Solve::Exact},
+                        {"quarter space", 0, 2, pals::Solve::Exact},
+                        {"octant", 0, 3, pals::Solve::Exact},
+                        {"belt", -45, 0, pals::Solve::Intact},
+                        {"60-degree cone", 60, 0, pals::Solve::Intact},
+                        {"40-degree cone", 40, 0, pals::Solve::Intact}};
+  for (const Case& k : cases) {
+    std::vector<float> damage(b.neighbors.size(), 0.0f);
+    double broken = 0;
+    for (int bd = b.offsets[c]; bd < b.offsets[c + 1]; ++bd) {
+      const int j = b.neighbors[bd];
+      const double a = b.x[3 * j] - b.x[3 * c], bb = b.x[3 * j + 1] - b.x[3 * c + 1], cc = b.x[3 * j + 2] - b.x[3 * c + 2];
+      const double r = std::sqrt(a * a + bb * bb + cc * cc);
+      const bool kept = k.cone_deg < 0 ? std::fabs(a) < std::cos(-k.cone_deg * M_PI / 180.0) * r : k.cone_deg > 0 ? a > std::cos(k.cone_deg * M_PI / 180.0) * std::sqrt(a * a + bb * bb + cc * cc)
+                                       : a <= 0 && (k.octants < 2 || bb <= 0) && (k.octants < 3 || cc <= 0);
+      damage[bd] = kept ? 0.0f : 1.0f;
+      broken += !kept;
+    }
+    double lambda[6], tau[6];
+    pals::point_multipliers(c, b.offsets.data(), b.neighbors.data(), b.x.data(), b.vol.data(), damage.data(), horizon,
+                            kOne, kOne, lambda, tau);
+    const pals::InfluenceRange free = pals::influence_range(c, b.offsets.data(), b.neighbors.data(), b.x.data(),
+                                                            damage.data(), horizon, kOne, kOne, lambda, tau);
+    std::printf("%-14s |omega| x%.1f, |sigma| x%.1f, smallest sigma %+.2f of the intact largest\n", k.name,
+                free.omega_max / whole.omega_max, free.sigma_max / whole.sigma_max, free.sigma_min / whole.sigma_max);
+    const bool within = free.sigma_min >= -pals::kNegativeSigmaTolerance * whole.sigma_max &&
+                        free.omega_max <= pals::kAmplificationLimit * whole.omega_max &&
+                        free.sigma_max <= pals::kAmplificationLimit * whole.sigma_max;
+    EXPECT_EQ(within, k.expected == pals::Solve::Exact) << k.name;
+    PalsState st = intact;
+    EXPECT_EQ(pals::reference_state_point(c, b.offsets.data(), b.neighbors.data(), b.x.data(), b.vol.data(),
+                                          damage.data(), b.h.data(), kOne, kOne, st.view()),
+              k.expected)
+        << k.name;
+    EXPECT_EQ(st.dsum[c], broken);
+    if (k.expected == pals::Solve::Exact) {
+      double dil[6], dev[6];
+      moments(b, st, damage.data(), c, dil, dev);
+      for (int q = 0; q < 6; ++q) {
+        EXPECT_NEAR(dil[q], kDil[q], 1e-9) << k.name;
+        EXPECT_NEAR(dev[q], kDev[q], 1e-9) << k.name;
+      }
+    } else {
+      for (int q = 0; q < 6; ++q) {
+        EXPECT_EQ(st.lambda[6 * c + q], intact.lambda[6 * c + q]) << k.name;
+        EXPECT_EQ(st.tau[6 * c + q], intact.tau[6 * c + q]) << k.name;
+      }
+      EXPECT_GT(pals::influence_range(c, b.offsets.data(), b.neighbors.data(), b.x.data(), damage.data(), horizon, kOne,
+                                      kOne, &st.lambda[6 * c], &st.tau[6 * c])
+                    .sigma_min,
+                0.0)
+          << k.name;
+      EXPECT_GT(st.m[c], 0.0);
+      EXPECT_LT(st.m[c], intact.m[c]) << k.name;
+    }
   }
 }

@@ -1,6 +1,7 @@
 // `Pals`: the position-aware linear solid (Mitchell, Silling & Littlewood 2015), as Peridigm's Pals
 // material, and consistent under bond damage: when a point's bonds break its Lagrange multipliers
-// and weighted volume are recomputed from the surviving bonds. Arithmetic in pals_kernels.hpp.
+// and weighted volume are recomputed from the surviving bonds, where those give admissible
+// influence functions (pals_kernels.hpp, reference_state_point). Arithmetic in pals_kernels.hpp.
 #include "core/errors.hpp"
 #include "core/influence_function.hpp"
 #include "materials/elastic_constants.hpp"

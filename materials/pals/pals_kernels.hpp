@@ -35,6 +35,7 @@
 
 #include "core/simd.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace kerf::pals {
@@ -54,8 +55,9 @@ inline double deviatoric_quadratic(const double* tau, double a, double b, double
   return tau[0] * d0 * d0 + tau[1] * d1 * d1 + tau[2] * d2 * d2 + tau[3] * d3 * d3 + tau[4] * d4 * d4 + tau[5] * d5 * d5;
 }
 
-// How a point's systems were solved.
-enum class Solve { Exact, LeastSquares, NoBonds };
+// How a point's systems were solved; Intact: the surviving bonds' multipliers were inadmissible
+// and the point keeps its intact ones (see reference_state_point).
+enum class Solve { Exact, LeastSquares, NoBonds, Intact };
 
 // The Lagrange multipliers of point i from its surviving bonds (mu = 1 - damage): the two 6x6
 // moment systems above, formed in Peridigm's order; a direction missing from the neighborhood
@@ -174,13 +176,79 @@ inline double point_damage_sum(int i, const int* offsets, const float* bond_dama
   return sum;
 }
 
+// The largest |omega| and |sigma| and the smallest sigma over point i's surviving bonds, for
+// multipliers lambda, tau (normalizations 1).
+struct InfluenceRange {
+  double omega_max = 0.0, sigma_max = 0.0, sigma_min = 0.0;
+};
+template <class Omega0, class Sigma0>
+InfluenceRange influence_range(int i, const int* offsets, const int* neighbors, const double* x,
+                               const float* bond_damage, double horizon, const Omega0& omega0, const Sigma0& sigma0,
+                               const double* lambda, const double* tau) {
+  const double x0 = x[3 * i], y0 = x[3 * i + 1], z0 = x[3 * i + 2];
+  InfluenceRange g;
+  bool first = true;
+  for (int bnd = offsets[i]; bnd < offsets[i + 1]; ++bnd) {
+    if (bond_damage && bond_damage[bnd] >= 1.0f) continue;
+    const int j = neighbors[bnd];
+    const double a = x[3 * j] - x0, b = x[3 * j + 1] - y0, c = x[3 * j + 2] - z0;
+    const double r = std::sqrt(a * a + b * b + c * c);
+    const double omega = omega0(r, horizon) + dilatation_quadratic(lambda, a, b, c);
+    const double sigma = sigma0(r, horizon) + deviatoric_quadratic(tau, a, b, c, r);
+    g.omega_max = std::max(g.omega_max, std::abs(omega));
+    g.sigma_max = std::max(g.sigma_max, std::abs(sigma));
+    g.sigma_min = first ? sigma : std::min(g.sigma_min, sigma);
+    first = false;
+  }
+  return g;
+}
+
+// How far a damaged point's influence functions may be raised above its intact ones (the largest
+// surviving |omega| and |sigma| against the intact neighborhood's largest), and how far below the
+// intact point's smallest sigma (or 0, if that is positive) sigma may fall, as a fraction of the
+// intact largest |sigma|. Measured on a lattice (delta = 3 dx, trial functions 1 in SI units at
+// dx = 1 cm; tests/pals_test.cpp), |omega| (|sigma|) amplification and smallest sigma: a half
+// space 2.5 (1.8), +0.12; a quarter space 9.1 (2.1), +0.12; an octant, a cube's corner, 13.6
+// (3.4), +0.22; a belt (every bond within 45 degrees of an axis broken) 2.3 (4.1), -1.95; the
+// bonds in a 60- or 40-degree cone 8.8 (23), -19 and 56 (35), -35.
+constexpr double kAmplificationLimit = 20.0;
+constexpr double kNegativeSigmaTolerance = 0.25;
+
+// Point i's reference state from its surviving bonds. The multipliers that make a damaged
+// neighborhood reproduce the local response are used only while they are admissible:
+//  - sigma no more negative than the intact point's own (within kNegativeSigmaTolerance): a
+//    negative sigma makes the deviatoric energy sum G sigma eps^2 V indefinite. On
+//    regression/kerf/pals_broken_bonds (every bond within 45 degrees of x broken: belts) the
+//    recomputed multipliers give the affine energy density exactly, but the strain energy went
+//    negative within 10 steps and the cube blew up (kinetic energy 4e4 times the initial strain
+//    energy);
+//  - neither function raised above kAmplificationLimit times its intact largest: the surviving
+//    bonds' stiffness would outgrow the stable time step, which is estimated once from the
+//    intact body.
+// A point that fails keeps its intact multipliers and loses the broken bonds' share, as in
+// Peridigm's Pals, which never recomputes. (Without this rule the LCM scene blew up: multipliers
+// 10^3 times the intact ones at points left with half their bonds in a cone.)
 template <class Omega0, class Sigma0>
 Solve reference_state_point(int i, const int* offsets, const int* neighbors, const double* x, const double* volume,
                             const float* bond_damage, const double* horizon, const Omega0& omega0,
                             const Sigma0& sigma0, const ReferenceState& s) {
   double* lambda = s.lambda + kMultipliers * i;
   double* tau = s.tau + kMultipliers * i;
-  const Solve how = point_multipliers(i, offsets, neighbors, x, volume, bond_damage, horizon[i], omega0, sigma0, lambda, tau);
+  Solve how = point_multipliers(i, offsets, neighbors, x, volume, bond_damage, horizon[i], omega0, sigma0, lambda, tau);
+  if (bond_damage && how != Solve::NoBonds && point_damage_sum(i, offsets, bond_damage) > 0.0) {
+    double lambda0[kMultipliers], tau0[kMultipliers];
+    point_multipliers(i, offsets, neighbors, x, volume, nullptr, horizon[i], omega0, sigma0, lambda0, tau0);
+    const InfluenceRange intact = influence_range(i, offsets, neighbors, x, nullptr, horizon[i], omega0, sigma0, lambda0, tau0);
+    const InfluenceRange now = influence_range(i, offsets, neighbors, x, bond_damage, horizon[i], omega0, sigma0, lambda, tau);
+    const bool admissible =
+        now.sigma_min >= std::min(0.0, intact.sigma_min) - kNegativeSigmaTolerance * intact.sigma_max &&
+        now.omega_max <= kAmplificationLimit * intact.omega_max && now.sigma_max <= kAmplificationLimit * intact.sigma_max;
+    if (!admissible) {
+      std::copy(lambda0, lambda0 + kMultipliers, lambda);
+      std::copy(tau0, tau0 + kMultipliers, tau);
+      how = Solve::Intact;
+    }
+  }
   s.omega_norm[i] = 1.0;
   s.sigma_norm[i] = 1.0;
   s.m[i] = point_weighted_volume(i, offsets, neighbors, x, volume, bond_damage, horizon[i], sigma0, tau, s.sigma_norm[i]);

@@ -1,8 +1,11 @@
-# The cube of pals_uniaxial_cube in uniaxial strain u = 2e-3 x with Critical Stretch 1e-3: at the
-# first force evaluation every bond within about 45 degrees of x (stretch about 2e-3 cos^2 of its
-# angle to x) breaks. PALS recomputes each damaged point's Lagrange multipliers from its
-# surviving bonds, so every point still stores the local energy density of the affine
-# deformation, (K + 4G/3) eps^2 / 2 = 468000 J/m^3 (check: 1%; measured: regression/README.md).
+# The cube of pals_uniaxial_cube in uniaxial strain u = 1.2e-3 x with Critical Stretch 1e-3: at
+# the first force evaluation every bond within about 24 degrees of x (stretch about 1.2e-3 cos^2
+# of its angle to x) breaks, 4-13% of each point's bonds. PALS recomputes each damaged point's
+# Lagrange multipliers from its surviving bonds, so every point still stores the local energy
+# density of the affine deformation, (K + 4G/3) eps^2 / 2 = 168480 J/m^3 (check: 1%; measured:
+# regression/README.md). At 2e-3 (every bond within 45 degrees broken) the recomputed
+# multipliers would make sigma negative on some bonds, and the points keep their intact ones
+# (materials/pals/pals_kernels.hpp; regression/kerf/pals_broken_bonds_dynamics).
 Peridigm:
   Discretization:
     Type: "PdQuickGrid"
@@ -38,7 +41,7 @@ Peridigm:
       Type: "Initial Displacement"
       Block: "block_1"
       Coordinate: "x"
-      Value: "2.0e-3*x"
+      Value: "1.2e-3*x"
   Solver:
     Initial Time: 0.0
     Final Time: 1.0e-9

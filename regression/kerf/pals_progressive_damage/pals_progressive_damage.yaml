@@ -2,10 +2,13 @@
 # u = 2.1e-3 x t / T over 10 Verlet steps (T = 1e-8 s), with Critical Stretch 1e-3. Bonds break
 # from step 5 on, the nearest to x first (stretch eps(t) cos^2 of the bond's angle to x), a new
 # set at each step up to about 46 degrees at the end; each time the damaged points' Lagrange
-# multipliers are recomputed from their surviving bonds. At the end every point stores the local
-# energy density of the affine state, (K + 4G/3) eps^2 / 2 = 515970 J/m^3 at eps = 2.1e-3
-# (check: 1%; measured: regression/README.md). The steps' thresholds are away from every lattice
-# bond's cos^2, so the same bonds break on any rank count.
+# multipliers are recomputed from their surviving bonds. At T/2 (4-13% of the bonds broken) every
+# point stores the local energy density of the affine state, and the total strain energy is
+# (K + 4G/3) eps^2 / 2 V = 0.22289904 J at eps = 1.05e-3 (check: 1%; measured:
+# regression/README.md). Later the broken cones widen past what the surviving bonds can carry
+# with a positive deviatoric influence function, and the points keep their intact multipliers
+# (materials/pals/pals_kernels.hpp): the gold records that. The steps' thresholds are away from
+# every lattice bond's cos^2, so the same bonds break on any rank count.
 Peridigm:
   Discretization:
     Type: "PdQuickGrid"
