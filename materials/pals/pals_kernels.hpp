@@ -218,7 +218,7 @@ constexpr double kNegativeSigmaTolerance = 0.25;
 // neighborhood reproduce the local response are used only while they are admissible:
 //  - sigma no more negative than the intact point's own (within kNegativeSigmaTolerance): a
 //    negative sigma makes the deviatoric energy sum G sigma eps^2 V indefinite. On
-//    regression/kerf/pals_broken_bonds (every bond within 45 degrees of x broken: belts) the
+//    regression/kerf/pals_broken_bonds_dynamics (every bond within 45 degrees of x broken: belts) the
 //    recomputed multipliers give the affine energy density exactly, but the strain energy went
 //    negative within 10 steps and the cube blew up (kinetic energy 4e4 times the initial strain
 //    energy);
