@@ -237,15 +237,17 @@ set_tests_properties(regression.orthogonal_cutting.coarse PROPERTIES LABELS "reg
 # force keeps the symmetry, and the mean normal force stays within [600, 1200] kN: Kerf's own
 # 826 kN (serial) and 891 kN (2 ranks), a regression band, not a physical one (at this spacing the
 # force is 4 times the CSM band: input_decks/lcm_disc_cutter/README.md).
-add_test(NAME regression.lcm_disc_cutter.narrow_coarse
-         COMMAND bash -c "py=python3; [ -x /usr/bin/python3 ] && py=/usr/bin/python3; \"$py\" '${CMAKE_SOURCE_DIR}/input_decks/lcm_disc_cutter/lcm.py' --variant narrow-coarse --pen 6 --speed 10 --np 2 --no-plot --check 600 1200 --kerf '$<TARGET_FILE:kerf>' --out '${CMAKE_CURRENT_BINARY_DIR}/runs/lcm_disc_cutter/narrow_coarse'")
-set_tests_properties(regression.lcm_disc_cutter.narrow_coarse PROPERTIES LABELS "regression;tools" PROCESSORS 2 TIMEOUT 600)
+function(kerf_lcm_test name)  # extra arguments: lcm.py's options after the common ones
+  string(REPLACE ";" " " options "${ARGN}")
+  add_test(NAME regression.lcm_disc_cutter.${name}
+           COMMAND bash -c "py=python3; [ -x /usr/bin/python3 ] && py=/usr/bin/python3; \"$py\" '${CMAKE_SOURCE_DIR}/input_decks/lcm_disc_cutter/lcm.py' --variant narrow-coarse --pen 6 --speed 10 --np 2 --no-plot ${options} --kerf '$<TARGET_FILE:kerf>' --out '${CMAKE_CURRENT_BINARY_DIR}/runs/lcm_disc_cutter/${name}'")
+  set_tests_properties(regression.lcm_disc_cutter.${name} PROPERTIES LABELS "regression;tools" PROCESSORS 2 TIMEOUT 600)
+endfunction()
+kerf_lcm_test(narrow_coarse --check 600 1200)
 # The same with Pals (the paper's material) under critical-stretch damage: it blew up within
 # 3.7 ms before the admissibility rule for recomputed multipliers (docs/behaviour.md, Pals); the
 # band [150, 600] kN is around Kerf's own 331 kN on 2 ranks (regression, not physics).
-add_test(NAME regression.lcm_disc_cutter.narrow_coarse_pals
-         COMMAND bash -c "py=python3; [ -x /usr/bin/python3 ] && py=/usr/bin/python3; \"$py\" '${CMAKE_SOURCE_DIR}/input_decks/lcm_disc_cutter/lcm.py' --variant narrow-coarse --pen 6 --speed 10 --np 2 --material pals --no-plot --check 150 600 --kerf '$<TARGET_FILE:kerf>' --out '${CMAKE_CURRENT_BINARY_DIR}/runs/lcm_disc_cutter/narrow_coarse_pals'")
-set_tests_properties(regression.lcm_disc_cutter.narrow_coarse_pals PROPERTIES LABELS "regression;tools" PROCESSORS 2 TIMEOUT 600)
+kerf_lcm_test(narrow_coarse_pals --material pals --check 150 600)
 
 # Rigid tools: reactions against mechanics (weight on a floor, rolling vs sliding friction).
 add_test(NAME regression.tools.mechanics

@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <random>
 #include <vector>
 
@@ -434,27 +435,31 @@ TEST(PalsKernels, DamagedNeighborhoodsRecomputeUnlessTheirInfluenceBlowsUp) {
   const PalsState intact = reference(b, nullptr, kOne, kOne);
   const pals::InfluenceRange whole = pals::influence_range(c, b.offsets.data(), b.neighbors.data(), b.x.data(), nullptr,
                                                            horizon, kOne, kOne, &intact.lambda[6 * c], &intact.tau[6 * c]);
+  // Which bonds a case keeps, from the bond (a, b, c) and its length r.
   struct Case {
     const char* name;
-    double cone_deg;  // 0: the half/quarter/octant below
-    int octants;      // bonds kept with a <= 0, and b <= 0, and c <= 0 for 1, 2, 3
+    std::function<bool(double a, double b, double c, double r)> kept;
     pals::Solve expected;
   };
-  const Case cases[] = {{"half space", 0, 1, pals::Solve::Exact},
-                        {"quarter space", 0, 2, pals::Solve::Exact},
-                        {"octant", 0, 3, pals::Solve::Exact},
-                        {"belt", -45, 0, pals::Solve::Intact},
-                        {"60-degree cone", 60, 0, pals::Solve::Intact},
-                        {"40-degree cone", 40, 0, pals::Solve::Intact}};
+  const auto cone = [](double degrees) {
+    const double cos_half = std::cos(degrees * M_PI / 180.0);
+    return [cos_half](double a, double, double, double r) { return a > cos_half * r; };
+  };
+  const double cos45 = std::cos(M_PI / 4);
+  const Case cases[] = {
+      {"half space", [](double a, double, double, double) { return a <= 0; }, pals::Solve::Exact},
+      {"quarter space", [](double a, double b, double, double) { return a <= 0 && b <= 0; }, pals::Solve::Exact},
+      {"octant", [](double a, double b, double c, double) { return a <= 0 && b <= 0 && c <= 0; }, pals::Solve::Exact},
+      {"belt", [cos45](double a, double, double, double r) { return std::fabs(a) < cos45 * r; }, pals::Solve::Intact},
+      {"60-degree cone", cone(60), pals::Solve::Intact},
+      {"40-degree cone", cone(40), pals::Solve::Intact}};
   for (const Case& k : cases) {
     std::vector<float> damage(b.neighbors.size(), 0.0f);
     double broken = 0;
     for (int bd = b.offsets[c]; bd < b.offsets[c + 1]; ++bd) {
       const int j = b.neighbors[bd];
       const double a = b.x[3 * j] - b.x[3 * c], bb = b.x[3 * j + 1] - b.x[3 * c + 1], cc = b.x[3 * j + 2] - b.x[3 * c + 2];
-      const double r = std::sqrt(a * a + bb * bb + cc * cc);
-      const bool kept = k.cone_deg < 0 ? std::fabs(a) < std::cos(-k.cone_deg * M_PI / 180.0) * r : k.cone_deg > 0 ? a > std::cos(k.cone_deg * M_PI / 180.0) * std::sqrt(a * a + bb * bb + cc * cc)
-                                       : a <= 0 && (k.octants < 2 || bb <= 0) && (k.octants < 3 || cc <= 0);
+      const bool kept = k.kept(a, bb, cc, std::sqrt(a * a + bb * bb + cc * cc));
       damage[bd] = kept ? 0.0f : 1.0f;
       broken += !kept;
     }
@@ -465,10 +470,7 @@ TEST(PalsKernels, DamagedNeighborhoodsRecomputeUnlessTheirInfluenceBlowsUp) {
                                                             damage.data(), horizon, kOne, kOne, lambda, tau);
     std::printf("%-14s |omega| x%.1f, |sigma| x%.1f, smallest sigma %+.2f of the intact largest\n", k.name,
                 free.omega_max / whole.omega_max, free.sigma_max / whole.sigma_max, free.sigma_min / whole.sigma_max);
-    const bool within = free.sigma_min >= -pals::kNegativeSigmaTolerance * whole.sigma_max &&
-                        free.omega_max <= pals::kAmplificationLimit * whole.omega_max &&
-                        free.sigma_max <= pals::kAmplificationLimit * whole.sigma_max;
-    EXPECT_EQ(within, k.expected == pals::Solve::Exact) << k.name;
+    EXPECT_EQ(pals::admissible(free, whole), k.expected == pals::Solve::Exact) << k.name;
     PalsState st = intact;
     EXPECT_EQ(pals::reference_state_point(c, b.offsets.data(), b.neighbors.data(), b.x.data(), b.vol.data(),
                                           damage.data(), b.h.data(), kOne, kOne, st.view()),

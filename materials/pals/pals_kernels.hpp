@@ -179,7 +179,7 @@ inline double point_damage_sum(int i, const int* offsets, const float* bond_dama
 // The largest |omega| and |sigma| and the smallest sigma over point i's surviving bonds, for
 // multipliers lambda, tau (normalizations 1).
 struct InfluenceRange {
-  double omega_max = 0.0, sigma_max = 0.0, sigma_min = 0.0;
+  double omega_max = 0.0, sigma_max = 0.0, sigma_min = INFINITY;
 };
 template <class Omega0, class Sigma0>
 InfluenceRange influence_range(int i, const int* offsets, const int* neighbors, const double* x,
@@ -187,7 +187,6 @@ InfluenceRange influence_range(int i, const int* offsets, const int* neighbors, 
                                const double* lambda, const double* tau) {
   const double x0 = x[3 * i], y0 = x[3 * i + 1], z0 = x[3 * i + 2];
   InfluenceRange g;
-  bool first = true;
   for (int bnd = offsets[i]; bnd < offsets[i + 1]; ++bnd) {
     if (bond_damage && bond_damage[bnd] >= 1.0f) continue;
     const int j = neighbors[bnd];
@@ -197,8 +196,7 @@ InfluenceRange influence_range(int i, const int* offsets, const int* neighbors, 
     const double sigma = sigma0(r, horizon) + deviatoric_quadratic(tau, a, b, c, r);
     g.omega_max = std::max(g.omega_max, std::abs(omega));
     g.sigma_max = std::max(g.sigma_max, std::abs(sigma));
-    g.sigma_min = first ? sigma : std::min(g.sigma_min, sigma);
-    first = false;
+    g.sigma_min = std::min(g.sigma_min, sigma);
   }
   return g;
 }
@@ -213,6 +211,13 @@ InfluenceRange influence_range(int i, const int* offsets, const int* neighbors, 
 // bonds in a 60- or 40-degree cone 8.8 (23), -19 and 56 (35), -35.
 constexpr double kAmplificationLimit = 20.0;
 constexpr double kNegativeSigmaTolerance = 0.25;
+
+// Whether a damaged point's influence functions `now` are admissible against its intact ones
+// (see reference_state_point).
+inline bool admissible(const InfluenceRange& now, const InfluenceRange& intact) {
+  return now.sigma_min >= std::min(0.0, intact.sigma_min) - kNegativeSigmaTolerance * intact.sigma_max &&
+         now.omega_max <= kAmplificationLimit * intact.omega_max && now.sigma_max <= kAmplificationLimit * intact.sigma_max;
+}
 
 // Point i's reference state from its surviving bonds. The multipliers that make a damaged
 // neighborhood reproduce the local response are used only while they are admissible:
@@ -235,15 +240,13 @@ Solve reference_state_point(int i, const int* offsets, const int* neighbors, con
   double* lambda = s.lambda + kMultipliers * i;
   double* tau = s.tau + kMultipliers * i;
   Solve how = point_multipliers(i, offsets, neighbors, x, volume, bond_damage, horizon[i], omega0, sigma0, lambda, tau);
-  if (bond_damage && how != Solve::NoBonds && point_damage_sum(i, offsets, bond_damage) > 0.0) {
+  const double damage_sum = point_damage_sum(i, offsets, bond_damage);
+  if (damage_sum > 0.0 && how != Solve::NoBonds) {
     double lambda0[kMultipliers], tau0[kMultipliers];
     point_multipliers(i, offsets, neighbors, x, volume, nullptr, horizon[i], omega0, sigma0, lambda0, tau0);
     const InfluenceRange intact = influence_range(i, offsets, neighbors, x, nullptr, horizon[i], omega0, sigma0, lambda0, tau0);
     const InfluenceRange now = influence_range(i, offsets, neighbors, x, bond_damage, horizon[i], omega0, sigma0, lambda, tau);
-    const bool admissible =
-        now.sigma_min >= std::min(0.0, intact.sigma_min) - kNegativeSigmaTolerance * intact.sigma_max &&
-        now.omega_max <= kAmplificationLimit * intact.omega_max && now.sigma_max <= kAmplificationLimit * intact.sigma_max;
-    if (!admissible) {
+    if (!admissible(now, intact)) {
       std::copy(lambda0, lambda0 + kMultipliers, lambda);
       std::copy(tau0, tau0 + kMultipliers, tau);
       how = Solve::Intact;
@@ -252,7 +255,7 @@ Solve reference_state_point(int i, const int* offsets, const int* neighbors, con
   s.omega_norm[i] = 1.0;
   s.sigma_norm[i] = 1.0;
   s.m[i] = point_weighted_volume(i, offsets, neighbors, x, volume, bond_damage, horizon[i], sigma0, tau, s.sigma_norm[i]);
-  if (s.damage_sum) s.damage_sum[i] = point_damage_sum(i, offsets, bond_damage);
+  if (s.damage_sum) s.damage_sum[i] = damage_sum;
   return how;
 }
 
