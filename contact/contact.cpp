@@ -77,7 +77,9 @@ ComponentSpec Contact::spec() {
                        "skin: the list is rebuilt once a point has moved half of it)",
                        0.0, true)
       .optional_int("Search Frequency", 0,
-                    "accepted for Peridigm decks: Kerf rebuilds the list when points have moved, not every N steps")
+                    "0: rebuild the list only when needed (a point moved half the skin, or a bond that was within the "
+                    "search radius broke); N > 0: also every N steps, as Peridigm does (1 gives the brute-force reference)",
+                    0)
       .optional_bool("Verbose", false, "accepted for Peridigm decks")
       .optional_bool("Only Listed Interactions", false,
                      "true: only the block pairs of Interactions touch; false (Peridigm): every pair of blocks touches, "
@@ -93,6 +95,7 @@ ComponentSpec Contact::spec() {
 Contact::Contact(Teuchos::ParameterList& list, const std::string& path, const PointCloud& cloud) {
   spec().check(list, path);
   search_radius_ = get_double(list, "Search Radius", path);
+  search_frequency_ = get_int(list, "Search Frequency", path);
   broken_bonds_touch_ = get_string(list, "Broken Bonds", path) == "Touch";
   Teuchos::ParameterList& models = list.sublist("Models");
   const std::string models_path = join_path(path, "Models");
@@ -240,6 +243,7 @@ void Contact::rebuild(Scene& s) {
   reach_.assign(nm, {});
   std::vector<std::pair<long long, int>> found;  // (cloud index, gathered index) of one point's partners
   partners_all_ = 0;
+  close_bonds_.clear();
   for (int i = 0; i < owned; ++i) {
     const long long ci = s.dec.cloud_index[i];
     const int bi = cloud.block[ci];
@@ -250,6 +254,10 @@ void Contact::rebuild(Scene& s) {
       const long long cj = s.dec.cloud_index[j];
       if (!broken_bonds_touch_ || !damage || damage[b] < 1.0f) {
         shielded[cj] = i;
+        if (broken_bonds_touch_ && damage) {
+          const double e0 = y[3 * j] - y[3 * i], e1 = y[3 * j + 1] - y[3 * i + 1], e2 = y[3 * j + 2] - y[3 * i + 2];
+          if (e0 * e0 + e1 * e1 + e2 * e2 < r2) close_bonds_.push_back(b);
+        }
       } else {
         broken_mark[cj] = i;
         const double d0 = x[3 * j] - x[3 * i], d1 = x[3 * j + 1] - x[3 * i + 1], d2 = x[3 * j + 2] - x[3 * i + 2];
@@ -301,6 +309,7 @@ void Contact::rebuild(Scene& s) {
   }
   std::copy(y, y + 3 * owned, y_at_build_.begin());
   built_ = true;
+  evaluations_since_build_ = 0;
   ++rebuilds_;
   search_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -310,19 +319,34 @@ void Contact::compute(Scene& s, bool bonds_broke) {
   const double* y = s.fields.get(field::current_position);
   const double* v = s.fields.get(field::velocity);
   const int owned = s.dec.num_owned;
-  // Rebuild when any point may have closed the skin: each of two points moving less than half
-  // of it keeps every pair that can touch inside the search radius.
-  int need = !built_ || (bonds_broke && broken_bonds_touch_);
-  if (!need) {
+  // Rebuild when a pair outside the list may reach its contact radius before the next check.
+  // Pairs that were farther apart than the search radius at the build cannot while each point
+  // stays within half of the skin of its position then; that covers a pair whose bond breaks
+  // later too, so with Broken Bonds: Touch only a break of a bond that was shorter than the
+  // search radius at the build needs a new list (narrow-coarse LCM scene: one such rebuild where
+  // rebuilding at every break made 12,000 more).
+  // need[0]: one of close_bonds_ broke; need[1]: first build, Search Frequency or a point moved.
+  int need[2] = {0, !built_};
+  if (built_ && bonds_broke && broken_bonds_touch_) {
+    const float* damage = s.fields.bond(field::bond_damage);
+    for (const int b : close_bonds_)
+      if (damage[b] >= 1.0f) {
+        need[0] = 1;
+        break;
+      }
+  }
+  if (built_ && search_frequency_ > 0 && ++evaluations_since_build_ >= search_frequency_) need[1] = 1;
+  if (!need[0] && !need[1]) {
     const double limit2 = 0.25 * skin_ * skin_;
-    for (int i = 0; i < owned && !need; ++i) {
+    for (int i = 0; i < owned && !need[1]; ++i) {
       const double d0 = y[3 * i] - y_at_build_[3 * i], d1 = y[3 * i + 1] - y_at_build_[3 * i + 1],
                    d2 = y[3 * i + 2] - y_at_build_[3 * i + 2];
-      need = d0 * d0 + d1 * d1 + d2 * d2 > limit2;
+      need[1] = d0 * d0 + d1 * d1 + d2 * d2 > limit2;
     }
   }
-  if (s.num_ranks > 1) MPI_Allreduce(MPI_IN_PLACE, &need, 1, MPI_INT, MPI_MAX, s.comm);
-  if (need) rebuild(s);
+  if (s.num_ranks > 1) MPI_Allreduce(MPI_IN_PLACE, need, 2, MPI_INT, MPI_MAX, s.comm);
+  if (need[0] && !need[1]) ++rebuilds_for_bonds_;
+  if (need[0] || need[1]) rebuild(s);
 
   std::copy(y, y + 3 * owned, y_.begin());
   std::copy(v, v + 3 * owned, v_.begin());

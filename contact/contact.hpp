@@ -41,12 +41,14 @@ class Contact {
   // Once the scene is built: the field store has Contact_Force_Density.
   void bind(Scene& scene);
   // Collective. Contact_Force_Density of the owned points at the scene's current y and v.
-  // `bonds_broke`: some bond broke since the last call (with Broken Bonds: Touch, the list is rebuilt).
+  // `bonds_broke`: some bond broke since the last call (with Broken Bonds: Touch, the list is
+  // rebuilt if one of them was within the search radius at the last build).
   void compute(Scene& scene, bool bonds_broke);
 
   double search_radius() const { return search_radius_; }
   // Figures for the run summary.
   long long rebuilds() const { return rebuilds_; }
+  long long rebuilds_for_bonds() const { return rebuilds_for_bonds_; }
   double seconds() const { return seconds_; }
   double search_seconds() const { return search_seconds_; }
   long long pairs() const { return static_cast<long long>(partners_all_); }
@@ -63,6 +65,7 @@ class Contact {
   int num_blocks_ = 0;
   double search_radius_ = 0, skin_ = 0;
   bool broken_bonds_touch_ = false;
+  int search_frequency_ = 0;
   std::vector<char> participates_;  // per block
 
   // The contact points: owned points, then ghosts (cloud indices in ghost_cloud_).
@@ -75,8 +78,12 @@ class Contact {
   std::vector<std::vector<double>> reach_;  // per pair: |xi| of a broken bond, else +infinity
   std::vector<double> force_;        // contact force density of the contact points (3 each)
   std::vector<double> y_at_build_;   // owned positions when the list was built
+  // Touch: the owned points' intact bonds shorter than the search radius at the build (their
+  // pairs are not listed; a break makes them candidates).
+  std::vector<int> close_bonds_;
+  int evaluations_since_build_ = 0;
   bool built_ = false;
-  long long rebuilds_ = 0;
+  long long rebuilds_ = 0, rebuilds_for_bonds_ = 0;
   size_t partners_all_ = 0;
   double seconds_ = 0, search_seconds_ = 0;
 };

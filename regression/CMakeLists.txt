@@ -135,10 +135,13 @@ foreach(dir ${KERF_EQUIVALENCE_GROUPS})
   get_filename_component(group ${dir} NAME)
   file(GLOB decks ${dir}/*.yaml ${dir}/*.xml)
   list(SORT decks)
+  set(comp ${CMAKE_CURRENT_SOURCE_DIR}/equivalence/equivalence.comp)
+  if(EXISTS ${dir}/equivalence.comp)
+    set(comp ${dir}/equivalence.comp)
+  endif()
   add_test(NAME regression.equivalence.${group}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/equivalence/run_equivalence.sh $<TARGET_FILE:kerf> $<TARGET_FILE:kerf-diff>
-                   ${CMAKE_CURRENT_BINARY_DIR}/runs/equivalence/${group} ${CMAKE_CURRENT_SOURCE_DIR}/equivalence/equivalence.comp
-                   ${decks})
+                   ${CMAKE_CURRENT_BINARY_DIR}/runs/equivalence/${group} ${comp} ${decks})
   set_tests_properties(regression.equivalence.${group} PROPERTIES LABELS "regression" TIMEOUT 600)
 endforeach()
 

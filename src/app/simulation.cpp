@@ -700,8 +700,10 @@ void Simulation::run() {
                  bond_bytes_total / bonds, rss_total_kb / 1024.0);
     for (const auto& o : outputs_) std::fprintf(stderr, "kerf: wrote %s (%d records)\n", o->file().c_str(), o->records());
     if (scene_->contact)
-      std::fprintf(stderr, "kerf: contact: %lld pairs listed on rank 0, %lld list rebuilds (%.3f s), contact total %.3f s\n",
-                   scene_->contact->pairs(), scene_->contact->rebuilds(), scene_->contact->search_seconds(),
+      std::fprintf(stderr, "kerf: contact: %lld pairs listed on rank 0, %lld list rebuilds (%lld for broken bonds; %.3f s), "
+                   "contact total %.3f s\n",
+                   scene_->contact->pairs(), scene_->contact->rebuilds(), scene_->contact->rebuilds_for_bonds(),
+                   scene_->contact->search_seconds(),
                    scene_->contact->seconds());
     if (checkpointer_->written() > 0)
       std::fprintf(stderr, "kerf: wrote %d checkpoint%s in %s (%.3f s)\n", checkpointer_->written(),
