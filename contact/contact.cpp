@@ -15,16 +15,31 @@ namespace {
 
 const std::string kContactForce = "Contact_Force_Density";
 
-// Points binned into cubic cells of side `cell` over their bounding box (counting sort): the
-// points of cell c are order[start[c] .. start[c+1]).
+// Points binned into cubic cells of side `cell` (the search radius) over their bounding box,
+// storing only the occupied cells: fragments thrown far from the body stretch the box, and a
+// dense grid over it would need either memory for every empty cell or larger cells (in the LCM
+// scene, fragments 2 m above a 6 cm block made the cells four times the search radius and each
+// point visited 60 times the candidates). The points of occupied cell c are
+// order[start[c] .. start[c+1]); a hash table (open addressing) finds c from the cell's key.
 struct CellList {
   double lo[3] = {0, 0, 0};
   double cell = 1;
   long long n[3] = {1, 1, 1};
+  std::vector<long long> key_of_cell;  // occupied cells' keys, ascending
   std::vector<int> start, order;
+  std::vector<int> table;  // hash slot -> occupied cell, -1 empty
+  unsigned long long mask = 0;
 
-  long long coord(double x, int d) const {
-    return std::clamp(static_cast<long long>(std::floor((x - lo[d]) / cell)), 0LL, n[d] - 1);
+  long long coord(double x, int d) const { return static_cast<long long>(std::floor((x - lo[d]) / cell)); }
+  long long key(long long i, long long j, long long k) const { return i + n[0] * (j + n[1] * k); }
+  size_t slot(long long k) const {
+    return static_cast<size_t>((static_cast<unsigned long long>(k) * 0x9E3779B97F4A7C15ULL) >> 20) & mask;
+  }
+  int find(long long k) const {
+    for (size_t h = slot(k);; h = (h + 1) & mask) {
+      const int c = table[h];
+      if (c < 0 || key_of_cell[c] == k) return c < 0 ? -1 : c;
+    }
   }
   void build(const std::vector<double>& pos, double cell_size) {
     const size_t np = pos.size() / 3;
@@ -33,36 +48,49 @@ struct CellList {
     for (int d = 0; d < 3; ++d) lo[d] = INFINITY;
     for (size_t p = 0; p < np; ++p)
       for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], pos[3 * p + d]), hi[d] = std::max(hi[d], pos[3 * p + d]);
-    // Cap the cell count (a few far-flung fragments must not make the grid huge): cells grow instead.
+    // Keys must fit in 63 bits: only a body spread over more than 2^21 cells a side (19 km at
+    // a 9 mm search radius) makes the cells larger.
     for (;;) {
-      long long total = 1;
-      for (int d = 0; d < 3; ++d) {
-        n[d] = np ? std::max(1LL, static_cast<long long>(std::floor((hi[d] - lo[d]) / cell)) + 1) : 1;
-        total *= n[d];
-      }
-      if (total <= std::max<long long>(64, 4 * static_cast<long long>(np))) break;
+      for (int d = 0; d < 3; ++d) n[d] = np ? coord(hi[d], d) + 1 : 1;
+      if (n[0] <= (1LL << 21) && n[1] <= (1LL << 21) && n[2] <= (1LL << 21)) break;
       cell *= 2;
     }
-    std::vector<long long> key(np);
-    start.assign(n[0] * n[1] * n[2] + 1, 0);
-    for (size_t p = 0; p < np; ++p) {
-      key[p] = coord(pos[3 * p], 0) + n[0] * (coord(pos[3 * p + 1], 1) + n[1] * coord(pos[3 * p + 2], 2));
-      ++start[key[p] + 1];
-    }
-    std::partial_sum(start.begin(), start.end(), start.begin());
+    std::vector<std::pair<long long, int>> keyed(np);
+    for (size_t p = 0; p < np; ++p)
+      keyed[p] = {key(coord(pos[3 * p], 0), coord(pos[3 * p + 1], 1), coord(pos[3 * p + 2], 2)), static_cast<int>(p)};
+    std::sort(keyed.begin(), keyed.end());
+    key_of_cell.clear();
+    start.clear();
     order.resize(np);
-    std::vector<int> fill(start.begin(), start.end() - 1);
-    for (size_t p = 0; p < np; ++p) order[fill[key[p]]++] = static_cast<int>(p);
+    for (size_t p = 0; p < np; ++p) {
+      if (p == 0 || keyed[p].first != keyed[p - 1].first) {
+        key_of_cell.push_back(keyed[p].first);
+        start.push_back(static_cast<int>(p));
+      }
+      order[p] = keyed[p].second;
+    }
+    start.push_back(static_cast<int>(np));
+    size_t size = 16;
+    while (size < 2 * key_of_cell.size()) size *= 2;
+    mask = size - 1;
+    table.assign(size, -1);
+    for (size_t c = 0; c < key_of_cell.size(); ++c) {
+      size_t h = slot(key_of_cell[c]);
+      while (table[h] >= 0) h = (h + 1) & mask;
+      table[h] = static_cast<int>(c);
+    }
   }
   // Calls visit(q) for every point q in the cells within `radius` of x (a superset of the ball).
   template <class F>
   void near(const double* x, double radius, F&& visit) const {
     long long a[3], b[3];
-    for (int d = 0; d < 3; ++d) a[d] = coord(x[d] - radius, d), b[d] = coord(x[d] + radius, d);
+    for (int d = 0; d < 3; ++d)
+      a[d] = std::max(0LL, coord(x[d] - radius, d)), b[d] = std::min(n[d] - 1, coord(x[d] + radius, d));
     for (long long k = a[2]; k <= b[2]; ++k)
       for (long long j = a[1]; j <= b[1]; ++j)
         for (long long i = a[0]; i <= b[0]; ++i) {
-          const long long c = i + n[0] * (j + n[1] * k);
+          const int c = find(key(i, j, k));
+          if (c < 0) continue;
           for (int s = start[c]; s < start[c + 1]; ++s) visit(order[s]);
         }
   }
@@ -230,18 +258,20 @@ void Contact::rebuild(Scene& s) {
   for (int i = 0; i < owned; ++i) local_of_cloud_owned[s.dec.cloud_index[i]] = i;
   std::vector<int> ghost_of(cloud_of.size(), -1);
   ghost_cloud_.clear();
-  // Intact bonds shield a pair: marked per point while its candidates are examined.
-  std::vector<int> shielded(cloud.size(), -1), broken_mark(cloud.size(), -1);
-  std::vector<double> broken_xi(cloud.size(), 0.0);
+  // A point's bonds are looked at only when it has candidates (few points do: in a lattice no
+  // neighbour is closer than the spacing, more than a search radius of 0.9 dx): marked by
+  // partner, an intact bond shields its pair, a broken one (Touch) gives the pair its reach.
+  std::vector<int> bond_stamp(cloud.size(), -1), bond_of(cloud.size(), -1);
   const double* x = s.fields.get(field::coordinates);
   const float* damage = s.fields.has_bond_field(field::bond_damage) ? s.fields.bond(field::bond_damage) : nullptr;
+  const bool track_breaks = broken_bonds_touch_ && damage;
   const auto& nb = s.dec.bonds;
   const double r2 = search_radius_ * search_radius_;
   const size_t nm = models_.size();
   offsets_.assign(nm, std::vector<int>(owned + 1, 0));
   partners_.assign(nm, {});
   reach_.assign(nm, {});
-  std::vector<std::pair<long long, int>> found;  // (cloud index, gathered index) of one point's partners
+  std::vector<std::pair<long long, int>> found;  // (cloud index, gathered index) of one point's candidates
   partners_all_ = 0;
   close_bonds_.clear();
   for (int i = 0; i < owned; ++i) {
@@ -249,31 +279,33 @@ void Contact::rebuild(Scene& s) {
     const int bi = cloud.block[ci];
     for (size_t m = 0; m < nm; ++m) offsets_[m][i + 1] = offsets_[m][i];
     if (!participates_[bi]) continue;
-    for (int b = nb.offsets[i]; b < nb.offsets[i + 1]; ++b) {
-      const int j = nb.neighbors[b];
-      const long long cj = s.dec.cloud_index[j];
-      if (!broken_bonds_touch_ || !damage || damage[b] < 1.0f) {
-        shielded[cj] = i;
-        if (broken_bonds_touch_ && damage) {
-          const double e0 = y[3 * j] - y[3 * i], e1 = y[3 * j + 1] - y[3 * i + 1], e2 = y[3 * j + 2] - y[3 * i + 2];
-          if (e0 * e0 + e1 * e1 + e2 * e2 < r2) close_bonds_.push_back(b);
-        }
-      } else {
-        broken_mark[cj] = i;
-        const double d0 = x[3 * j] - x[3 * i], d1 = x[3 * j + 1] - x[3 * i + 1], d2 = x[3 * j + 2] - x[3 * i + 2];
-        broken_xi[cj] = std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
-      }
-    }
     found.clear();
     const double* yi = y + 3 * i;
     cells.near(yi, search_radius_, [&](int q) {
       const long long cq = cloud_of[q];
-      if (cq == ci || shielded[cq] == i || interaction_[bi * num_blocks_ + cloud.block[cq]] < 0) return;
+      if (cq == ci || interaction_[bi * num_blocks_ + cloud.block[cq]] < 0) return;
       const double e0 = pos[3 * q] - yi[0], e1 = pos[3 * q + 1] - yi[1], e2 = pos[3 * q + 2] - yi[2];
       if (e0 * e0 + e1 * e1 + e2 * e2 < r2) found.emplace_back(cq, q);
     });
+    if (found.empty()) continue;
+    for (int b = nb.offsets[i]; b < nb.offsets[i + 1]; ++b) {
+      const long long cj = s.dec.cloud_index[nb.neighbors[b]];
+      bond_stamp[cj] = i;
+      bond_of[cj] = b;
+    }
     std::sort(found.begin(), found.end());  // cloud order: sums independent of the build
     for (const auto& [cq, q] : found) {
+      double reach = INFINITY;
+      if (bond_stamp[cq] == i) {
+        const int b = bond_of[cq];
+        if (!track_breaks || damage[b] < 1.0f) {
+          if (track_breaks) close_bonds_.push_back(b);  // shielded until it breaks
+          continue;
+        }
+        const int j = nb.neighbors[b];
+        const double d0 = x[3 * j] - x[3 * i], d1 = x[3 * j + 1] - x[3 * i + 1], d2 = x[3 * j + 2] - x[3 * i + 2];
+        reach = std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
+      }
       int local = local_of_cloud_owned[cq];
       if (local < 0) {
         if (ghost_of[q] < 0) {
@@ -284,10 +316,10 @@ void Contact::rebuild(Scene& s) {
       }
       const int m = interaction_[bi * num_blocks_ + cloud.block[cq]];
       partners_[m].push_back(local);
-      reach_[m].push_back(broken_mark[cq] == i ? broken_xi[cq] : INFINITY);
+      reach_[m].push_back(reach);
       ++offsets_[m][i + 1];
+      ++partners_all_;
     }
-    partners_all_ += found.size();
   }
 
   const size_t nlocal = owned + ghost_cloud_.size();
