@@ -5,6 +5,7 @@
 #include "core/block_context.hpp"
 #include "core/field_store.hpp"
 #include "core/registry.hpp"
+#include "core/stretch_breaking.hpp"
 
 namespace kerf {
 
@@ -14,6 +15,9 @@ class DamageModel {
   virtual void declare_fields(FieldStore& fields) const {}
   // Returns how many bonds it broke (contact rebuilds its pair lists when bonds break).
   virtual long long update_bond_damage(const BlockContext& block) = 0;
+  // A criterion on each bond's stretch alone (core/stretch_breaking.hpp): a material that can
+  // apply it inside its own bond loop does, and update_bond_damage is then not called.
+  virtual const StretchLimits* stretch_limits() const { return nullptr; }
 };
 
 }  // namespace kerf

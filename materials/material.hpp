@@ -36,6 +36,10 @@ class Material {
   // Adds the internal force density of the block's bonds into Force_Density (owned and ghost
   // entries: the framework sums ghosts into their owners).
   virtual void compute_force(const BlockContext& block) = 0;
+  // True when compute_force applies BlockContext::breaking (a stretch criterion) to each bond
+  // before the bond's damage is used (core/stretch_breaking.hpp): the damage model's own pass
+  // over the bonds is then skipped.
+  virtual bool breaks_bonds_by_stretch() const { return false; }
 
   // Analytic tangent (implicit solvers). `reach`: 1 when a point's force depends only on its
   // neighbors' positions (bond-based), 2 when also on its neighbors' neighbors (state-based).

@@ -1,7 +1,7 @@
 // LPS and PMB kernels and critical-stretch bond breaking against hand computation, brute-force
 // reference implementations written from the textbook formulas, and conservation laws.
 #include "core/influence_function.hpp"
-#include "damage/critical_stretch/critical_stretch_kernels.hpp"
+#include "core/stretch_breaking.hpp"
 #include "discretization/decomposition.hpp"
 #include "materials/elastic/lps_kernels.hpp"
 #include "materials/elastic_bond_based/pmb_kernels.hpp"
@@ -430,8 +430,8 @@ TEST(CriticalStretch, BreaksJustAboveAndNotJustBelow) {
   };
   std::vector<float> dmg(2, 0.0f);
   auto update = [&] {
-    kerf::critical_stretch::break_bonds(0, 2, b.offsets.data(), b.neighbors.data(), b.x.data(), b.y.data(), sc,
-                                        dmg.data());
+    kerf::break_bonds(0, 2, b.offsets.data(), b.neighbors.data(), b.x.data(), b.y.data(),
+                      kerf::StretchLimits::tension(sc), dmg.data());
   };
   stretch_to(sc * (1 - 1e-6));
   update();
@@ -451,14 +451,13 @@ TEST(CriticalStretch, BreaksJustAboveAndNotJustBelow) {
   Body c = make_body({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {1, 1, 1}, {1.1, 1.1, 1.1});
   c.y[3] = 1.0 + 1.5 * sc;  // bond 0-1 stretched past s_c; bond 0-2 intact; 1-2 not bonded
   std::vector<float> d3(c.bonds(), 0.0f);
-  kerf::critical_stretch::break_bonds(0, 3, c.offsets.data(), c.neighbors.data(), c.x.data(), c.y.data(), sc, d3.data());
+  kerf::break_bonds(0, 3, c.offsets.data(), c.neighbors.data(), c.x.data(), c.y.data(), kerf::StretchLimits::tension(sc),
+                    d3.data());
   EXPECT_EQ(d3[c.bond_index(0, 1)], 1.0f);
   EXPECT_EQ(d3[c.bond_index(1, 0)], 1.0f);
   EXPECT_EQ(d3[c.bond_index(0, 2)], 0.0f);
   EXPECT_EQ(d3[c.bond_index(2, 0)], 0.0f);
 }
-
-#include "damage/tension_compression/tension_compression_kernels.hpp"
 
 // Two points: stretched 1% breaks at s_t = 0.005; shortened 1% breaks at s_c = 0.005, not at 0.02.
 TEST(TensionCompression, BreaksInTensionAndCompression) {
@@ -466,13 +465,76 @@ TEST(TensionCompression, BreaksInTensionAndCompression) {
   const double x[6] = {0, 0, 0, 1, 0, 0};
   const double stretched[6] = {0, 0, 0, 1.01, 0, 0}, shortened[6] = {0, 0, 0, 0.99, 0, 0};
   float d = 0;
-  EXPECT_EQ(kerf::tension_compression::break_bonds(0, 1, offsets, neighbors, x, stretched, 0.005, 0.02, &d), 1);
+  EXPECT_EQ(kerf::break_bonds(0, 1, offsets, neighbors, x, stretched, kerf::StretchLimits::tension_compression(0.005, 0.02), &d), 1);
   EXPECT_EQ(d, 1.0f);
   d = 0;
-  EXPECT_EQ(kerf::tension_compression::break_bonds(0, 1, offsets, neighbors, x, shortened, 0.005, 0.02, &d), 0);
+  EXPECT_EQ(kerf::break_bonds(0, 1, offsets, neighbors, x, shortened, kerf::StretchLimits::tension_compression(0.005, 0.02), &d), 0);
   EXPECT_EQ(d, 0.0f);
-  EXPECT_EQ(kerf::tension_compression::break_bonds(0, 1, offsets, neighbors, x, shortened, 0.005, 0.005, &d), 1);
+  EXPECT_EQ(kerf::break_bonds(0, 1, offsets, neighbors, x, shortened, kerf::StretchLimits::tension_compression(0.005, 0.005), &d), 1);
   EXPECT_EQ(d, 1.0f);
   // A broken bond is not counted again.
-  EXPECT_EQ(kerf::tension_compression::break_bonds(0, 1, offsets, neighbors, x, shortened, 0.005, 0.005, &d), 0);
+  EXPECT_EQ(kerf::break_bonds(0, 1, offsets, neighbors, x, shortened, kerf::StretchLimits::tension_compression(0.005, 0.005), &d), 0);
+}
+
+namespace {
+
+// A 6^3 lattice (horizon 2.1) with random displacements of up to 1.5 % of the spacing: a few
+// bonds stretched or shortened past the limits below, most not.
+Body noisy_lattice(unsigned seed) {
+  Body b = lattice_body(6, 2.1);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-0.015, 0.015);
+  for (double& v : b.y) v += u(rng);
+  return b;
+}
+
+}  // namespace
+
+// Breaking inside the force loop (BlockContext::breaking) breaks the same bonds as the damage
+// model's own pass before it, and gives the same forces to the last bit.
+TEST(StretchBreaking, InTheForceLoopEqualsTheSeparatePass) {
+  const kerf::StretchLimits limits = kerf::StretchLimits::tension_compression(0.02, 0.025);
+  const double K = 2.0, G = 1.1;
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const Body b = noisy_lattice(seed);
+    const int n = b.n();
+    // Some damage already there: every 7th bond broken, every 11th half broken.
+    std::vector<float> before(b.bonds(), 0.0f);
+    for (size_t k = 0; k < before.size(); ++k) before[k] = k % 7 == 0 ? 1.0f : k % 11 == 0 ? 0.5f : 0.0f;
+
+    std::vector<float> separate = before;
+    const long long broken = kerf::break_bonds(0, n, b.offsets.data(), b.neighbors.data(), b.x.data(), b.y.data(),
+                                               limits, separate.data());
+    EXPECT_GT(broken, 0) << "seed " << seed;
+    EXPECT_LT(broken, static_cast<long long>(b.bonds()) / 10) << "seed " << seed;
+
+    // LPS.
+    const LpsOut want = run_lps(b, K, G, kOne, &separate);
+    std::vector<float> fused = before;
+    kerf::StretchBreaking breaking{limits, fused.data()};
+    LpsOut got;
+    got.m = want.m;
+    got.theta.assign(n, -1.0);
+    got.f.assign(3 * n, 0.0);
+    got.energy.assign(n, -1.0);
+    std::vector<double> scratch(6 * b.bonds());
+    kerf::lps::dilatation_and_force(0, n, b.offsets.data(), b.neighbors.data(), b.x.data(), b.y.data(), b.vol.data(),
+                                    fused.data(), got.m.data(), b.h.data(), K, G, kOne, got.theta.data(),
+                                    got.f.data(), got.energy.data(), scratch.data(), &breaking);
+    EXPECT_EQ(breaking.broken, broken);
+    EXPECT_EQ(fused, separate);
+    for (int k = 0; k < 3 * n; ++k) ASSERT_EQ(got.f[k], want.f[k]) << "LPS, seed " << seed << ", entry " << k;
+    for (int i = 0; i < n; ++i) ASSERT_EQ(got.theta[i], want.theta[i]) << "LPS, seed " << seed << ", point " << i;
+
+    // PMB.
+    const std::vector<double> want_pmb = run_pmb(b, K, &separate);
+    fused = before;
+    breaking = kerf::StretchBreaking{limits, fused.data()};
+    std::vector<double> f_pmb(3 * n, 0.0);
+    kerf::pmb::force(0, n, b.offsets.data(), b.neighbors.data(), b.x.data(), b.y.data(), b.vol.data(), fused.data(),
+                     b.h.data(), K, f_pmb.data(), nullptr, &breaking);
+    EXPECT_EQ(breaking.broken, broken);
+    EXPECT_EQ(fused, separate);
+    for (int k = 0; k < 3 * n; ++k) ASSERT_EQ(f_pmb[k], want_pmb[k]) << "PMB, seed " << seed << ", entry " << k;
+  }
 }

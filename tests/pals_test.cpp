@@ -3,6 +3,7 @@
 // (multipliers recomputed from the surviving bonds keep the local response), and the surface
 // effect on a cube under uniaxial strain, PALS against LPS.
 #include "materials/elastic/lps_kernels.hpp"
+#include "core/stretch_breaking.hpp"
 #include "materials/pals/pals_kernels.hpp"
 
 #include <gtest/gtest.h>
@@ -497,5 +498,51 @@ TEST(PalsKernels, DamagedNeighborhoodsRecomputeUnlessTheirInfluenceBlowsUp) {
       EXPECT_GT(st.m[c], 0.0);
       EXPECT_LT(st.m[c], intact.m[c]) << k.name;
     }
+  }
+}
+
+// Breaking inside the force loop (BlockContext::breaking) gives what the damage model's own
+// pass before it gives, to the last bit: the same bonds broken, the damaged points' reference
+// states recomputed before their forces, the same forces.
+TEST(PalsKernels, BreakingInTheForceLoopEqualsTheSeparatePass) {
+  const kerf::StretchLimits limits = kerf::StretchLimits::tension_compression(0.02, 0.025);
+  const double K = 2.0, G = 1.1;
+  Body b = lattice(6, 2.1);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-0.015, 0.015);
+  for (double& v : b.y) v += u(rng);
+  const int n = b.n();
+  std::vector<float> before(b.neighbors.size(), 0.0f);
+  for (size_t k = 0; k < before.size(); k += 9) before[k] = 1.0f;
+  const PalsState initial = reference(b, before.data(), kOne, kOne);
+
+  std::vector<float> separate = before;
+  const long long broken = kerf::break_bonds(0, n, b.offsets.data(), b.neighbors.data(), b.x.data(), b.y.data(), limits,
+                                             separate.data());
+  ASSERT_GT(broken, 0);
+  PalsState st_separate = initial;
+  const PalsOut want = run_pals(b, st_separate, separate.data(), K, G, kOne, kOne);
+  EXPECT_GT(want.recomputed, 0);
+
+  std::vector<float> fused = before;
+  kerf::StretchBreaking breaking{limits, fused.data()};
+  PalsState st_fused = initial;
+  PalsOut got;
+  got.theta.assign(n, -1), got.p.assign(n, -1), got.f.assign(3 * n, 0.0), got.w.assign(n, -1), got.energy.assign(n, -1);
+  std::vector<double> scratch(8 * b.neighbors.size());
+  pals::dilatation_and_force(0, n, b.offsets.data(), b.neighbors.data(), b.x.data(), b.y.data(), b.vol.data(),
+                             fused.data(), b.h.data(), K, G, kOne, kOne, st_fused.view(), got.theta.data(),
+                             got.p.data(), got.f.data(), got.w.data(), got.energy.data(), scratch.data(),
+                             &got.recomputed, &breaking);
+  EXPECT_EQ(breaking.broken, broken);
+  EXPECT_EQ(fused, separate);
+  EXPECT_EQ(st_fused.lambda, st_separate.lambda);
+  EXPECT_EQ(st_fused.tau, st_separate.tau);
+  EXPECT_EQ(st_fused.m, st_separate.m);
+  EXPECT_EQ(st_fused.dsum, st_separate.dsum);
+  for (int k = 0; k < 3 * n; ++k) ASSERT_EQ(got.f[k], want.f[k]) << "entry " << k;
+  for (int i = 0; i < n; ++i) {
+    ASSERT_EQ(got.theta[i], want.theta[i]) << "point " << i;
+    ASSERT_EQ(got.w[i], want.w[i]) << "point " << i;
   }
 }

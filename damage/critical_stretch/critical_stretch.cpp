@@ -1,6 +1,6 @@
-// `Critical Stretch`: bonds break when stretched past `Critical Stretch` (Peridigm's model).
+// `Critical Stretch`: bonds break when stretched past `Critical Stretch` (Peridigm's model;
+// the test is core/stretch_breaking.hpp's).
 #include "core/errors.hpp"
-#include "damage/critical_stretch/critical_stretch_kernels.hpp"
 #include "damage/damage_model.hpp"
 
 namespace kerf {
@@ -17,7 +17,7 @@ class CriticalStretch : public DamageModel {
         .optional_bool("Verbose", false, "accepted for Peridigm decks");
   }
   CriticalStretch(const Teuchos::ParameterList& p, const std::string& path)
-      : critical_stretch_(get_double(p, "Critical Stretch", path)) {
+      : limits_(StretchLimits::tension(get_double(p, "Critical Stretch", path))) {
     if (get_double(p, "Thermal Expansion Coefficient", path) != 0.0)
       throw NotSupported(join_path(path, "Thermal Expansion Coefficient"),
                          std::to_string(get_double(p, "Thermal Expansion Coefficient", path)));
@@ -27,12 +27,13 @@ class CriticalStretch : public DamageModel {
 
   long long update_bond_damage(const BlockContext& b) override {
     FieldStore& f = *b.fields;
-    return critical_stretch::break_bonds(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates),
-                                  f.get(field::current_position), critical_stretch_, f.bond(field::bond_damage));
+    return break_bonds(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates), f.get(field::current_position),
+                       limits_, f.bond(field::bond_damage));
   }
+  const StretchLimits* stretch_limits() const override { return &limits_; }
 
  private:
-  double critical_stretch_;
+  StretchLimits limits_;
 };
 
 }  // namespace

@@ -1,8 +1,10 @@
 // `Tension Compression Stretch`: a critical stretch in tension and another in compression
-// (tension_compression_kernels.hpp). Kerf's; Peridigm has tension only (`Critical Stretch`).
+// (core/stretch_breaking.hpp). Kerf's; Peridigm has tension only (`Critical Stretch`). Rock under
+// a disc cutter fails mostly by crushing beneath the tip and by tensile chipping beside it; one
+// critical stretch cannot describe both (granite's compressive strength is about twelve times its
+// tensile strength).
 #include "core/errors.hpp"
 #include "damage/damage_model.hpp"
-#include "damage/tension_compression/tension_compression_kernels.hpp"
 
 namespace kerf {
 
@@ -21,23 +23,25 @@ class TensionCompressionStretch : public DamageModel {
         .optional_bool("Verbose", false, "accepted for Peridigm-style decks");
   }
   TensionCompressionStretch(const Teuchos::ParameterList& p, const std::string& path)
-      : tensile_(get_double(p, "Critical Stretch", path)), compressive_(get_double(p, "Critical Compressive Stretch", path)) {
-    if (!(compressive_ < 1.0))
+      : limits_(StretchLimits::tension_compression(get_double(p, "Critical Stretch", path),
+                                                   get_double(p, "Critical Compressive Stretch", path))) {
+    const double compressive = get_double(p, "Critical Compressive Stretch", path);
+    if (!(compressive < 1.0))
       throw DeckError(join_path(path, "Critical Compressive Stretch"),
-                      "value " + format_number(compressive_) + " must be below 1 (a bond cannot shorten past zero)");
+                      "value " + format_number(compressive) + " must be below 1 (a bond cannot shorten past zero)");
   }
 
   void declare_fields(FieldStore& f) const override { f.declare_bond_field(field::bond_damage); }
 
   long long update_bond_damage(const BlockContext& b) override {
     FieldStore& f = *b.fields;
-    return tension_compression::break_bonds(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates),
-                                            f.get(field::current_position), tensile_, compressive_,
-                                            f.bond(field::bond_damage));
+    return break_bonds(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates), f.get(field::current_position),
+                       limits_, f.bond(field::bond_damage));
   }
+  const StretchLimits* stretch_limits() const override { return &limits_; }
 
  private:
-  double tensile_, compressive_;
+  StretchLimits limits_;
 };
 
 }  // namespace

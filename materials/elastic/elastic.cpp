@@ -64,9 +64,10 @@ class Elastic : public Material {
       lps::dilatation_and_force(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates),
                                 f.get(field::current_position), f.get(field::volume), damage, f.get(kWeightedVolume),
                                 f.get(field::horizon), c_.bulk, c_.shear, omega, f.get(kDilatation),
-                                f.get(field::force_density), energy, scratch_.data());
+                                f.get(field::force_density), energy, scratch_.data(), b.breaking);
     });
   }
+  bool breaks_bonds_by_stretch() const override { return true; }
 
   bool has_tangent() const override { return true; }
   void add_tangent(const BlockContext& b, TangentSink& sink) override {

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/simd.hpp"
+#include "core/stretch_breaking.hpp"
 
 namespace kerf::lps {
 
@@ -32,6 +33,8 @@ void weighted_volume(int begin, int end, const int* offsets, const int* neighbor
 // neighborhood by the caller); then the force states and the forces are formed from them while
 // they are in cache.
 // Arithmetic and order are those of Peridigm's elastic.cxx, so results agree bit for bit.
+// `breaking` (may be null): a stretch criterion applied to each bond in the first loop, before
+// its damage is read (core/stretch_breaking.hpp).
 //
 // Scalar force state t = (1-d) [ omega theta (3K/m - alpha/3) |xi| + (1-d) omega alpha e ],
 // alpha = 15 mu / m. The bond's force t * (unit deformed bond) acts on i with V_j and on j
@@ -42,7 +45,8 @@ template <class Omega>
 void dilatation_and_force(int begin, int end, const int* offsets, const int* neighbors, const double* x,
                           const double* y, const double* volume, const float* bond_damage, const double* m,
                           const double* horizon, double bulk, double shear, const Omega& omega, double* theta,
-                          double* force_density, double* energy, double* scratch) {
+                          double* force_density, double* energy, double* scratch,
+                          StretchBreaking* breaking = nullptr) {
   for (int i = begin; i < end; ++i) {
     const double* xi = x + 3 * i;
     const double* yi = y + 3 * i;
@@ -50,6 +54,7 @@ void dilatation_and_force(int begin, int end, const int* offsets, const int* nei
     const int* nbr = neighbors + first;
     const float* dmg = bond_damage ? bond_damage + first : nullptr;
     if (!(m[i] > 0.0)) {
+      if (breaking) break_point_bonds(i, offsets, neighbors, x, y, *breaking);
       theta[i] = 0.0;
       if (energy) energy[i] = 0.0;
       continue;
@@ -64,9 +69,14 @@ void dilatation_and_force(int begin, int end, const int* offsets, const int* nei
       const int j0 = nbr[b], j1 = nbr[b + 1];
       const BondPair g = gather_bond_pair(x, y, i, j0, j1);
       const v2d ex = g.ex, ey = g.ey, ez = g.ez;
-      const v2d zeta = sqrt2(g.dx * g.dx + g.dy * g.dy + g.dz * g.dz);
-      const v2d len = sqrt2(ex * ex + ey * ey + ez * ez);
+      const v2d zeta2 = g.dx * g.dx + g.dy * g.dy + g.dz * g.dz, len2 = ex * ex + ey * ey + ez * ez;
+      const v2d zeta = sqrt2(zeta2);
+      const v2d len = sqrt2(len2);
       const v2d e = len - zeta;
+      if (breaking) {
+        breaking->apply(first + b, len2[0], zeta2[0]);
+        breaking->apply(first + b + 1, len2[1], zeta2[1]);
+      }
       const v2d intact = dmg ? v2d{1.0 - dmg[b], 1.0 - dmg[b + 1]} : v2d{1.0, 1.0};
       const v2d w = {omega(zeta[0], hi), omega(zeta[1], hi)};
       const v2d vj = {volume[j0], volume[j1]};
@@ -81,10 +91,11 @@ void dilatation_and_force(int begin, int end, const int* offsets, const int* nei
     for (; b < count; ++b) {
       const int j = nbr[b];
       const double dx = x[3 * j] - xi[0], dy = x[3 * j + 1] - xi[1], dz = x[3 * j + 2] - xi[2];
-      const double zeta = std::sqrt(dx * dx + dy * dy + dz * dz);
+      const double zeta2 = dx * dx + dy * dy + dz * dz, zeta = std::sqrt(zeta2);
       const double ex = y[3 * j] - yi[0], ey = y[3 * j + 1] - yi[1], ez = y[3 * j + 2] - yi[2];
-      const double len = std::sqrt(ex * ex + ey * ey + ez * ez);
+      const double len2 = ex * ex + ey * ey + ez * ez, len = std::sqrt(len2);
       const double e = len - zeta;
+      if (breaking) breaking->apply(first + b, len2, zeta2);
       const double intact = dmg ? 1.0 - dmg[b] : 1.0;
       const double w = omega(zeta, hi);
       sum += 3.0 * w * intact * zeta * e * volume[j] / mi;

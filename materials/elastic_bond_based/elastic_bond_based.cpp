@@ -29,8 +29,9 @@ class ElasticBondBased : public Material {
     const float* damage = f.has_bond_field(field::bond_damage) ? f.bond(field::bond_damage) : nullptr;
     pmb::force(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates), f.get(field::current_position),
                f.get(field::volume), damage, f.get(field::horizon), bulk_, f.get(field::force_density),
-               f.has(kEnergy) ? f.get(kEnergy) : nullptr);
+               f.has(kEnergy) ? f.get(kEnergy) : nullptr, b.breaking);
   }
+  bool breaks_bonds_by_stretch() const override { return true; }
 
   bool has_tangent() const override { return true; }
   int tangent_reach() const override { return 1; }

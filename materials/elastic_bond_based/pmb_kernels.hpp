@@ -3,6 +3,7 @@
 // Micromodulus c = 18 K / (pi delta^4). Each directed bond carries half the pair force, so the
 // two directions together give f = c s (unit deformed bond) V_i V_j.
 #include "core/simd.hpp"
+#include "core/stretch_breaking.hpp"
 
 #include <cmath>
 
@@ -15,9 +16,11 @@ inline double micromodulus(double bulk, double horizon) {
 
 // Stored energy of the point (optional, J): V_i sum_j (1-d) c s^2 |xi| V_j / 4.
 // Bonds two at a time (core/simd.hpp): square roots and divisions packed, same results as scalar.
+// `breaking` (may be null): a stretch criterion applied to each bond before its damage is read
+// (core/stretch_breaking.hpp).
 inline void force(int begin, int end, const int* offsets, const int* neighbors, const double* x, const double* y,
                   const double* volume, const float* bond_damage, const double* horizon, double bulk,
-                  double* force_density, double* energy) {
+                  double* force_density, double* energy, StretchBreaking* breaking = nullptr) {
   for (int i = begin; i < end; ++i) {
     const double xi0 = x[3 * i], xi1 = x[3 * i + 1], xi2 = x[3 * i + 2];
     const double yi0 = y[3 * i], yi1 = y[3 * i + 1], yi2 = y[3 * i + 2];
@@ -45,9 +48,14 @@ inline void force(int begin, int end, const int* offsets, const int* neighbors, 
       const int j0 = neighbors[b], j1 = neighbors[b + 1];
       const BondPair g = gather_bond_pair(x, y, i, j0, j1);
       const v2d ex = g.ex, ey = g.ey, ez = g.ez;
-      const v2d zeta = sqrt2(g.dx * g.dx + g.dy * g.dy + g.dz * g.dz);
-      const v2d len = sqrt2(ex * ex + ey * ey + ez * ez);
+      const v2d zeta2 = g.dx * g.dx + g.dy * g.dy + g.dz * g.dz, len2 = ex * ex + ey * ey + ez * ez;
+      const v2d zeta = sqrt2(zeta2);
+      const v2d len = sqrt2(len2);
       const v2d stretch = (len - zeta) / zeta;
+      if (breaking) {
+        breaking->apply(b, len2[0], zeta2[0]);
+        breaking->apply(b + 1, len2[1], zeta2[1]);
+      }
       const v2d intact = bond_damage ? v2d{1.0 - bond_damage[b], 1.0 - bond_damage[b + 1]} : v2d{1.0, 1.0};
       const v2d t = 0.5 * intact * c * stretch;
       const v2d safe_len = {len[0] > 0.0 ? len[0] : 1.0, len[1] > 0.0 ? len[1] : 1.0};
@@ -58,10 +66,11 @@ inline void force(int begin, int end, const int* offsets, const int* neighbors, 
     for (; b < last; ++b) {
       const int j = neighbors[b];
       const double dx = x[3 * j] - xi0, dy = x[3 * j + 1] - xi1, dz = x[3 * j + 2] - xi2;
-      const double zeta = std::sqrt(dx * dx + dy * dy + dz * dz);
+      const double zeta2 = dx * dx + dy * dy + dz * dz, zeta = std::sqrt(zeta2);
       const double ex = y[3 * j] - yi0, ey = y[3 * j + 1] - yi1, ez = y[3 * j + 2] - yi2;
-      const double len = std::sqrt(ex * ex + ey * ey + ez * ez);
+      const double len2 = ex * ex + ey * ey + ez * ez, len = std::sqrt(len2);
       const double stretch = (len - zeta) / zeta;
+      if (breaking) breaking->apply(b, len2, zeta2);
       const double intact = bond_damage ? 1.0 - bond_damage[b] : 1.0;
       const double t = 0.5 * intact * c * stretch;
       apply(j, len > 0.0 ? t / len : 0.0, ex, ey, ez, stretch, zeta, intact);

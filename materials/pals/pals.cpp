@@ -79,9 +79,10 @@ class Pals : public Material {
                                  f.get(field::current_position), f.get(field::volume), damage(f), f.get(field::horizon),
                                  c_.bulk, c_.shear, w0, s0, state(f), f.get(pals_field::dilatation),
                                  f.get(pals_field::pressure), f.get(field::force_density), density, energy,
-                                 scratch_.data(), nullptr);
+                                 scratch_.data(), nullptr, b.breaking);
     });
   }
+  bool breaks_bonds_by_stretch() const override { return true; }
 
   double density() const override { return density_; }
   double bulk_modulus() const override { return c_.bulk; }

@@ -34,6 +34,7 @@
 #include <Eigen/Dense>
 
 #include "core/simd.hpp"
+#include "core/stretch_breaking.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -306,68 +307,84 @@ inline BondTerms<T> bond_terms(const Influence& c, T a, T b, T cc, T zeta2, T ze
 // With bond damage, a point whose damage sum differs from the one its reference state was
 // computed with gets its multipliers and weighted volume recomputed from its surviving bonds
 // first (only such points: a contiguous float sum per point otherwise); `recomputed` (may be
-// null) counts them. `scratch`: 8 doubles per bond of the largest neighborhood.
+// null) counts them. `scratch`: 8 doubles per bond of the largest neighborhood. `breaking` (may
+// be null): a stretch criterion applied to each bond in loop 1 before its damage is read
+// (core/stretch_breaking.hpp); a point that loses a bond there is visited again, so that its
+// reference state is recomputed first, as after a separate damage pass.
 template <class Omega0, class Sigma0>
 void dilatation_and_force(int begin, int end, const int* offsets, const int* neighbors, const double* x,
                           const double* y, const double* volume, const float* bond_damage, const double* horizon,
                           double bulk, double shear, const Omega0& omega0, const Sigma0& sigma0,
                           const ReferenceState& s, double* theta, double* pressure, double* force_density,
-                          double* energy_density, double* energy, double* scratch, int* recomputed) {
+                          double* energy_density, double* energy, double* scratch, int* recomputed,
+                          StretchBreaking* breaking = nullptr) {
   const double two_mu = 2.0 * shear;
   for (int i = begin; i < end; ++i) {
     const int first = offsets[i], count = offsets[i + 1] - first;
     const int* nbr = neighbors + first;
     const float* dmg = bond_damage ? bond_damage + first : nullptr;
-    if (dmg && s.damage_sum) {
-      double sum = 0.0;
-      for (int b = 0; b < count; ++b) sum += dmg[b];
-      if (sum != s.damage_sum[i]) {
-        reference_state_point(i, offsets, neighbors, x, volume, bond_damage, horizon, omega0, sigma0, s);
-        if (recomputed) ++*recomputed;
+    double th, dev;
+    bool broke;
+    do {
+      if (dmg && s.damage_sum) {
+        double sum = 0.0;
+        for (int b = 0; b < count; ++b) sum += dmg[b];
+        if (sum != s.damage_sum[i]) {
+          reference_state_point(i, offsets, neighbors, x, volume, bond_damage, horizon, omega0, sigma0, s);
+          if (recomputed) ++*recomputed;
+        }
       }
-    }
-    const double* lambda = s.lambda + kMultipliers * i;
-    const double* tau = s.tau + kMultipliers * i;
-    const double on = s.omega_norm[i], sn = s.sigma_norm[i], hi = horizon[i];
-    const double* xi = x + 3 * i;
-    const double* yi = y + 3 * i;
-    // Loop 1: bond geometry, influence functions, theta and S, two bonds at a time
-    // (packed SSE2 square roots and divisions, core/simd.hpp); the sums stay in bond order.
-    double th = 0.0, dev = 0.0;
-    const Influence coeff{lambda, tau, on, sn, two_mu};
-    int b = 0;
-    for (; b + 2 <= count; b += 2) {
-      const int j0 = nbr[b], j1 = nbr[b + 1];
-      const BondPair g = gather_bond_pair(x, y, i, j0, j1);
-      const v2d zeta2 = g.dx * g.dx + g.dy * g.dy + g.dz * g.dz, zeta = sqrt2(zeta2);
-      const v2d len = sqrt2(g.ex * g.ex + g.ey * g.ey + g.ez * g.ez);
-      const v2d w0 = {omega0(zeta[0], hi), omega0(zeta[1], hi)}, s0 = {sigma0(zeta[0], hi), sigma0(zeta[1], hi)};
-      const v2d mu = dmg ? v2d{1.0 - dmg[b], 1.0 - dmg[b + 1]} : v2d{1.0, 1.0};
-      const BondTerms<v2d> r = bond_terms(coeff, g.dx, g.dy, g.dz, zeta2, zeta, len, w0, s0, mu, v2d{volume[j0], volume[j1]});
-      th += r.theta_term[0];
-      th += r.theta_term[1];
-      dev += r.pressure_term[0];
-      dev += r.pressure_term[1];
-      for (int l = 0; l < 2; ++l) {
-        double* sb = scratch + 8 * (b + l);
-        sb[0] = zeta[l], sb[1] = r.e[l], sb[2] = len[l], sb[3] = g.ex[l], sb[4] = g.ey[l], sb[5] = g.ez[l];
-        sb[6] = r.omega[l], sb[7] = r.sigma[l];
+      const double* lambda = s.lambda + kMultipliers * i;
+      const double* tau = s.tau + kMultipliers * i;
+      const double on = s.omega_norm[i], sn = s.sigma_norm[i], hi = horizon[i];
+      const double* xi = x + 3 * i;
+      const double* yi = y + 3 * i;
+      // Loop 1: bond geometry, influence functions, theta and S, two bonds at a time
+      // (packed SSE2 square roots and divisions, core/simd.hpp); the sums stay in bond order.
+      th = 0.0, dev = 0.0;
+      broke = false;
+      const Influence coeff{lambda, tau, on, sn, two_mu};
+      int b = 0;
+      for (; b + 2 <= count; b += 2) {
+        const int j0 = nbr[b], j1 = nbr[b + 1];
+        const BondPair g = gather_bond_pair(x, y, i, j0, j1);
+        const v2d zeta2 = g.dx * g.dx + g.dy * g.dy + g.dz * g.dz, zeta = sqrt2(zeta2);
+        const v2d len2 = g.ex * g.ex + g.ey * g.ey + g.ez * g.ez, len = sqrt2(len2);
+        if (breaking) {
+          broke |= breaking->apply(first + b, len2[0], zeta2[0]);
+          broke |= breaking->apply(first + b + 1, len2[1], zeta2[1]);
+        }
+        const v2d w0 = {omega0(zeta[0], hi), omega0(zeta[1], hi)}, s0 = {sigma0(zeta[0], hi), sigma0(zeta[1], hi)};
+        const v2d mu = dmg ? v2d{1.0 - dmg[b], 1.0 - dmg[b + 1]} : v2d{1.0, 1.0};
+        const BondTerms<v2d> r = bond_terms(coeff, g.dx, g.dy, g.dz, zeta2, zeta, len, w0, s0, mu, v2d{volume[j0], volume[j1]});
+        th += r.theta_term[0];
+        th += r.theta_term[1];
+        dev += r.pressure_term[0];
+        dev += r.pressure_term[1];
+        for (int l = 0; l < 2; ++l) {
+          double* sb = scratch + 8 * (b + l);
+          sb[0] = zeta[l], sb[1] = r.e[l], sb[2] = len[l], sb[3] = g.ex[l], sb[4] = g.ey[l], sb[5] = g.ez[l];
+          sb[6] = r.omega[l], sb[7] = r.sigma[l];
+        }
       }
-    }
-    for (; b < count; ++b) {
-      const int j = nbr[b];
-      const double a = x[3 * j] - xi[0], bb = x[3 * j + 1] - xi[1], c = x[3 * j + 2] - xi[2];
-      const double ex = y[3 * j] - yi[0], ey = y[3 * j + 1] - yi[1], ez = y[3 * j + 2] - yi[2];
-      const double zeta2 = a * a + bb * bb + c * c, zeta = std::sqrt(zeta2);
-      const double len = std::sqrt(ex * ex + ey * ey + ez * ez);
-      const double mu = dmg ? 1.0 - dmg[b] : 1.0;
-      const BondTerms<double> r =
-          bond_terms(coeff, a, bb, c, zeta2, zeta, len, omega0(zeta, hi), sigma0(zeta, hi), mu, volume[j]);
-      th += r.theta_term;
-      dev += r.pressure_term;
-      double* sb = scratch + 8 * b;
-      sb[0] = zeta, sb[1] = r.e, sb[2] = len, sb[3] = ex, sb[4] = ey, sb[5] = ez, sb[6] = r.omega, sb[7] = r.sigma;
-    }
+      for (; b < count; ++b) {
+        const int j = nbr[b];
+        const double a = x[3 * j] - xi[0], bb = x[3 * j + 1] - xi[1], c = x[3 * j + 2] - xi[2];
+        const double ex = y[3 * j] - yi[0], ey = y[3 * j + 1] - yi[1], ez = y[3 * j + 2] - yi[2];
+        const double zeta2 = a * a + bb * bb + c * c, zeta = std::sqrt(zeta2);
+        const double len2 = ex * ex + ey * ey + ez * ez, len = std::sqrt(len2);
+        if (breaking) broke |= breaking->apply(first + b, len2, zeta2);
+        const double mu = dmg ? 1.0 - dmg[b] : 1.0;
+        const BondTerms<double> r =
+            bond_terms(coeff, a, bb, c, zeta2, zeta, len, omega0(zeta, hi), sigma0(zeta, hi), mu, volume[j]);
+        th += r.theta_term;
+        dev += r.pressure_term;
+        double* sb = scratch + 8 * b;
+        sb[0] = zeta, sb[1] = r.e, sb[2] = len, sb[3] = ex, sb[4] = ey, sb[5] = ez, sb[6] = r.omega, sb[7] = r.sigma;
+      }
+      // Bonds that broke in this loop change the reference state it used: again (no bond
+      // breaks on the second visit, the positions being the same).
+    } while (broke && s.damage_sum);
     // Peridigm adds the theta term last: p = sum(-(2G sigma |xi|/3) e V) + (K + 2G m/9) theta.
     const double p = dev + (bulk + two_mu * s.m[i] / 9.0) * th;
     theta[i] = th;

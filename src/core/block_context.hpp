@@ -3,6 +3,7 @@
 // field store and the run's influence function. Built by the framework; models only read it.
 #include "core/field_store.hpp"
 #include "core/influence_function.hpp"
+#include "core/stretch_breaking.hpp"
 
 namespace kerf {
 
@@ -21,6 +22,10 @@ struct BlockContext {
   // such a state is inadmissible, and the solver retries the step smaller rather than release
   // them (the Scene's counter for this rank, reset at each force evaluation).
   long long* inverted_points = nullptr;
+  // Set for compute_force of a material that breaks_bonds_by_stretch() when the block's damage
+  // model is a stretch criterion and damage is updated in this evaluation: the material breaks
+  // the bonds as it visits them (null: the damage model's pass already did, or damage is frozen).
+  StretchBreaking* breaking = nullptr;
 };
 
 }  // namespace kerf

@@ -55,14 +55,29 @@ void Scene::evaluate_internal_force(double dt, bool update_damage) {
   if (halo)
     for (const auto& name : halo_fields) halo->import(fields.get(name), fields.spec(name).components);
   long long broken = 0;
+  // A stretch criterion is applied inside the material's bond loop when the material can
+  // (core/stretch_breaking.hpp: the same bonds break, without a second pass over them).
+  breaking.assign(blocks.size(), StretchBreaking{});
   if (has_damage && update_damage)
-    for (auto& b : blocks)
-      if (b.damage) broken += b.damage->update_bond_damage(context(b, dt));
+    for (size_t k = 0; k < blocks.size(); ++k) {
+      auto& b = blocks[k];
+      if (!b.damage) continue;
+      const StretchLimits* limits = b.damage->stretch_limits();
+      if (limits && b.material->breaks_bonds_by_stretch())
+        breaking[k] = StretchBreaking{*limits, fields.bond(field::bond_damage)};
+      else
+        broken += b.damage->update_bond_damage(context(b, dt));
+    }
   for (const auto& name : summed_fields) {
     double* a = fields.get(name);
     std::fill(a, a + fields.spec(name).components * static_cast<size_t>(dec.num_local), 0.0);
   }
-  for (auto& b : blocks) b.material->compute_force(context(b, dt));
+  for (size_t k = 0; k < blocks.size(); ++k) {
+    BlockContext c = context(blocks[k], dt);
+    if (breaking[k].bond_damage) c.breaking = &breaking[k];
+    blocks[k].material->compute_force(c);
+    broken += breaking[k].broken;
+  }
   if (halo)
     for (const auto& name : summed_fields) halo->sum_into_owners(fields.get(name), fields.spec(name).components);
   if (contact || tools) {

@@ -42,6 +42,9 @@ class Scene {
   std::vector<std::string> halo_fields, summed_fields;
   InfluenceFunction omega;
   std::vector<SceneBlock> blocks;
+  // Per block, for one force evaluation: the stretch criterion its material applies in its own
+  // bond loop (bond_damage null: none; the damage model's pass ran, or damage is frozen).
+  std::vector<StretchBreaking> breaking;
   std::vector<std::unique_ptr<Material>> materials;
   std::vector<std::unique_ptr<DamageModel>> damage_models;
   std::vector<std::unique_ptr<BoundaryCondition>> conditions;
