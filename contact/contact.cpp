@@ -18,9 +18,9 @@ const std::string kContactForce = "Contact_Force_Density";
 // Points binned into cubic cells of side `cell` (the search radius) over their bounding box,
 // storing only the occupied cells: fragments thrown far from the body stretch the box, and a
 // dense grid over it would need either memory for every empty cell or larger cells (in the LCM
-// scene, fragments 2 m above a 6 cm block made the cells four times the search radius and each
-// point visited 60 times the candidates). The points of occupied cell c are
-// order[start[c] .. start[c+1]); a hash table (open addressing) finds c from the cell's key.
+// scene fragments fly 2 m above a 6 cm block; a grid capped at 4 cells a point had cells of
+// several search radii there). The points of occupied cell c are order[start[c] .. start[c+1]);
+// a hash table (open addressing) finds c from the cell's key.
 struct CellList {
   double lo[3] = {0, 0, 0};
   double cell = 1;
