@@ -190,6 +190,12 @@ void RigidBodies::add_force(Scene& s, double time, double dt, double* f) {
   const double* vol = s.fields.get(field::volume);
   const double* rho = s.fields.get(field::density);
   const double h = dt > 0 ? 0.5 * dt : 1e-9;
+  // A point stands for its cell: the tool touches a ball of half the cell's width around it, so
+  // the body's surface (not the outermost points) meets the tool.
+  if (ball_.size() != static_cast<size_t>(s.dec.num_owned)) {
+    ball_.resize(s.dec.num_owned);
+    for (int i = 0; i < s.dec.num_owned; ++i) ball_[i] = 0.5 * std::cbrt(vol[i]);
+  }
   for (auto& t : tools_) {
     const tool::Vec3 c = centre(t, time);
     const tool::Vec3 cp = centre(t, time + h), cm = centre(t, time - h);
@@ -204,9 +210,7 @@ void RigidBodies::add_force(Scene& s, double time, double dt, double* f) {
       if (!t.touches[&b - s.blocks.data()]) continue;
       for (int i = b.begin; i < b.end; ++i) {
         const tool::Vec3 p{y[3 * i] - c[0], y[3 * i + 1] - c[1], y[3 * i + 2] - c[2]};
-        // A point stands for its cell: the tool touches a ball of half the cell's width around
-        // it, so the body's surface (not the outermost points) meets the tool.
-        const double ball = 0.5 * std::cbrt(vol[i]);
+        const double ball = ball_[i];
         if (tool::dot(p, p) > (t.bound + ball) * (t.bound + ball)) continue;
         tool::Vec3 n;
         const double phi = distance(t, p, n) - ball;

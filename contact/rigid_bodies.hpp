@@ -76,6 +76,9 @@ class RigidBodies {
   tool::Vec3 centre(const Tool& t, double time) const;
   double distance(const Tool& t, const tool::Vec3& p, tool::Vec3& n) const;  // p relative to c
   std::vector<Tool> tools_;
+  // Per owned point: half the width of its cell, cbrt(V) / 2 (the ball the tools touch; the
+  // cube root is computed once, not per tool and step).
+  std::vector<double> ball_;
   double resume_time_ = -INFINITY;
 };
 
