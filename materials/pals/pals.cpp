@@ -33,6 +33,11 @@ class Pals : public Material {
                          kInfluenceChoices)
         .optional_string("Deviatoric Influence Function", "One",
                          "trial influence function sigma0(|xi|, horizon) of the deviatoric extension", kInfluenceChoices)
+        .optional_string("Damaged Multipliers", "Recompute",
+                         "Recompute (Kerf): a point whose bonds broke gets its Lagrange multipliers recomputed from "
+                         "its surviving bonds while they stay admissible, so it keeps the local moduli; Keep "
+                         "(Peridigm's Pals): the intact multipliers are kept and broken bonds lose their share",
+                         {"Recompute", "Keep"})
         .optional_double("Hourglass Coefficient", 0.0, "",
                          "accepted for Peridigm decks, no effect: a correspondence-model parameter that Peridigm's Pals "
                          "ignores too (its InterfaceAwareDamageModel decks give it)");
@@ -40,7 +45,8 @@ class Pals : public Material {
   }
 
   Pals(const Teuchos::ParameterList& p, const std::string& path)
-      : density_(get_double(p, "Density", path)),
+      : recompute_(get_string(p, "Damaged Multipliers", path) == "Recompute"),
+        density_(get_double(p, "Density", path)),
         c_(read_elastic_constants(p, path)),
         omega0_(get_string(p, "Dilatation Influence Function", path), join_path(path, "Dilatation Influence Function")),
         sigma0_(get_string(p, "Deviatoric Influence Function", path), join_path(path, "Deviatoric Influence Function")) {}
@@ -91,14 +97,15 @@ class Pals : public Material {
   static const float* damage(FieldStore& f) {
     return f.has_bond_field(field::bond_damage) ? f.bond(field::bond_damage) : nullptr;
   }
-  static pals::ReferenceState state(FieldStore& f) {
+  // With Damaged Multipliers: Keep no damage sum is tracked, so no point is ever recomputed.
+  pals::ReferenceState state(FieldStore& f) const {
     pals::ReferenceState s;
     s.lambda = f.get(pals_field::dilatation_multipliers);
     s.tau = f.get(pals_field::deviatoric_multipliers);
     s.omega_norm = f.get(pals_field::dilatation_normalization);
     s.sigma_norm = f.get(pals_field::deviatoric_normalization);
     s.m = f.get(pals_field::weighted_volume);
-    s.damage_sum = f.get(pals_field::damage_sum);
+    s.damage_sum = recompute_ ? f.get(pals_field::damage_sum) : nullptr;
     return s;
   }
   // Calls g(omega0, sigma0) with the trial influence functions resolved once per call ("One"
@@ -113,6 +120,7 @@ class Pals : public Material {
     }
   }
 
+  bool recompute_;
   double density_;
   ElasticConstants c_;
   InfluenceFunction omega0_, sigma0_;
