@@ -53,7 +53,10 @@ def energy_scaled_stretch(s_c, horizon):
     return s_c * math.sqrt(PAPER_HORIZON / horizon)
 
 
-MATERIALS = {"lps": "Elastic", "pals": "Pals"}  # --material: the deck's Material Model
+# --material: the deck's Material Model line (pals-keep: Peridigm's Pals, which the paper ran: the
+# intact Lagrange multipliers kept after damage instead of Kerf's recomputation).
+MATERIALS = {"lps": 'Material Model: "Elastic"', "pals": 'Material Model: "Pals"',
+             "pals-keep": 'Material Model: "Pals"\n      Damaged Multipliers: "Keep"'}
 
 
 def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, material="lps"):
@@ -65,7 +68,7 @@ def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, mate
     x0 = -chord - dx              # the disc starts just clear of the block
     travel = v["lx"] + 2 * chord + dx
     text = open(os.path.join(HERE, "lcm_template.yaml")).read()
-    text = text.replace('Material Model: "Elastic"', 'Material Model: "%s"' % MATERIALS[material])
+    text = text.replace('Material Model: "Elastic"', MATERIALS[material])
     nx, ny, nz = (round(v[k] / dx) for k in ("lx", "ly", "lz"))
     subs = {
         "DAMAGE\n": DAMAGE[damage] or "", "HALFLY": repr(v["ly"] / 2), "HALFDX": repr(dx / 2),
@@ -122,7 +125,8 @@ def main():
                    help="fixed: the paper's critical stretch at every spacing; energy: scaled with the horizon so "
                         "that the fracture energy stays the paper's (s_c sqrt(16 mm / delta))")
     a.add_argument("--material", default="lps", choices=sorted(MATERIALS),
-                   help="lps: LPS ('Elastic', surface softening); pals: PALS (the paper's, no surface effect)")
+                   help="lps: LPS ('Elastic', surface softening); pals: PALS (no surface effect; damaged points' "
+                        "multipliers recomputed); pals-keep: PALS as Peridigm's (multipliers kept after damage)")
     a.add_argument("--compressive-stretch", type=float, default=None,
                    help="tension-compression: the critical compressive stretch (default 0.01)")
     a.add_argument("--check", nargs=2, type=float, metavar=("LOW_KN", "HIGH_KN"),
