@@ -23,13 +23,7 @@ class TensionCompressionStretch : public DamageModel {
         .optional_bool("Verbose", false, "accepted for Peridigm-style decks");
   }
   TensionCompressionStretch(const Teuchos::ParameterList& p, const std::string& path)
-      : limits_(StretchLimits::tension_compression(get_double(p, "Critical Stretch", path),
-                                                   get_double(p, "Critical Compressive Stretch", path))) {
-    const double compressive = get_double(p, "Critical Compressive Stretch", path);
-    if (!(compressive < 1.0))
-      throw DeckError(join_path(path, "Critical Compressive Stretch"),
-                      "value " + format_number(compressive) + " must be below 1 (a bond cannot shorten past zero)");
-  }
+      : limits_(StretchLimits::tension_compression(get_double(p, "Critical Stretch", path), compressive(p, path))) {}
 
   void declare_fields(FieldStore& f) const override { f.declare_bond_field(field::bond_damage); }
 
@@ -41,6 +35,14 @@ class TensionCompressionStretch : public DamageModel {
   const StretchLimits* stretch_limits() const override { return &limits_; }
 
  private:
+  static double compressive(const Teuchos::ParameterList& p, const std::string& path) {
+    const double s_c = get_double(p, "Critical Compressive Stretch", path);
+    if (!(s_c < 1.0))
+      throw DeckError(join_path(path, "Critical Compressive Stretch"),
+                      "value " + format_number(s_c) + " must be below 1 (a bond cannot shorten past zero)");
+    return s_c;
+  }
+
   StretchLimits limits_;
 };
 

@@ -59,7 +59,7 @@ class Pals : public Material {
     f.declare({pals_field::deviatoric_multipliers, pals::kMultipliers});
     f.declare({pals_field::dilatation_normalization, 1});
     f.declare({pals_field::deviatoric_normalization, 1});
-    f.declare({pals_field::damage_sum, 1});
+    if (recompute_) f.declare({pals_field::damage_sum, 1});  // Keep never recomputes: no sum to track
   }
   std::vector<FieldSpec> optional_outputs() const override {
     return {{pals_field::energy, 1}, {pals_field::energy_density, 1}};
@@ -97,7 +97,8 @@ class Pals : public Material {
   static const float* damage(FieldStore& f) {
     return f.has_bond_field(field::bond_damage) ? f.bond(field::bond_damage) : nullptr;
   }
-  // With Damaged Multipliers: Keep no damage sum is tracked, so no point is ever recomputed.
+  // With Damaged Multipliers: Keep no damage sum is tracked (nor declared), so no point is ever
+  // recomputed.
   pals::ReferenceState state(FieldStore& f) const {
     pals::ReferenceState s;
     s.lambda = f.get(pals_field::dilatation_multipliers);
