@@ -58,7 +58,9 @@ ComponentSpec RigidBodies::tool_spec() {
       .optional_double("Rolling Normal Z", 1.0, "", "")
       .required_double("Penalty Stiffness", "N/m^4",
                        "force per unit volume per metre of penetration (about 10 K / dx^2 is a fair start)", 0.0, true)
-      .optional_double("Friction Coefficient", 0.0, "", "Coulomb friction coefficient", 0.0);
+      .optional_double("Friction Coefficient", 0.0, "", "Coulomb friction coefficient", 0.0)
+      .optional_int("Output Frequency", 0,
+                    "write a row of the tool's CSV every this many steps (0: with every Exodus record)", 0);
 }
 
 RigidBodies::RigidBodies(Teuchos::ParameterList& list, const std::string& path, const PointCloud& cloud,
@@ -146,6 +148,7 @@ RigidBodies::RigidBodies(Teuchos::ParameterList& list, const std::string& path, 
       if (k < 0) throw DeckError(join_path(p, "Blocks"), "the mesh has no block '" + b + "'" + did_you_mean_hint(b, cloud.block_names));
       t.touches[k] = 1;
     }
+    t.csv_frequency = get_int(l, "Output Frequency", p);
     t.csv_file = output_stem + "_" + name + ".csv";
     for (char& c : t.csv_file)
       if (c == ' ') c = '_';
@@ -158,14 +161,16 @@ RigidBodies::~RigidBodies() {
     if (t.csv) std::fclose(t.csv);
 }
 
-std::vector<std::string> RigidBodies::reaction_names(const std::string& tool) {
-  std::string base = tool;
+std::vector<std::string> RigidBodies::reaction_names(size_t k) const {
+  std::string base = tools_[k].name;
   for (char& c : base)
     if (c == ' ') c = '_';
+  const bool wedge = tools_[k].shape == Shape::Wedge;
   std::vector<std::string> n;
-  for (const char* s : {"_Force_X", "_Force_Y", "_Force_Z", "_Moment_X", "_Moment_Y", "_Moment_Z", "_Normal_Force",
-                        "_Rolling_Force", "_Side_Force"})
-    n.push_back(base + s);
+  for (const char* s : {"_Force_X", "_Force_Y", "_Force_Z", "_Moment_X", "_Moment_Y", "_Moment_Z"}) n.push_back(base + s);
+  n.push_back(base + (wedge ? "_Thrust_Force" : "_Normal_Force"));
+  n.push_back(base + (wedge ? "_Cutting_Force" : "_Rolling_Force"));
+  n.push_back(base + "_Side_Force");
   return n;
 }
 
@@ -237,12 +242,14 @@ void RigidBodies::add_force(Scene& s, double time, double dt, double* f) {
       }
     }
     // Named components: normal = the push of the material on the tool, positive in compression
-    // (along the rolling normal for a rolling tool, against a half space's outward normal, else
-    // along +z: a tool pressed down into a workpiece); rolling = against the motion; side = along
-    // the axis.
+    // (along the rolling normal for a rolling tool, against a half space's outward normal, up
+    // the rake face for a wedge (its thrust force, away from the machined surface), else along
+    // +z: a tool pressed down into a workpiece); rolling = against the motion (a wedge's cutting
+    // force); side = along the axis.
     const double speed = tool::norm(cdot);
-    const tool::Vec3 up = t.rolling ? t.rolling_normal
+    const tool::Vec3 up = t.rolling                      ? t.rolling_normal
                           : t.shape == Shape::HalfSpace ? tool::scale(t.normal, -1.0)
+                          : t.shape == Shape::Wedge     ? t.e2
                                                         : tool::Vec3{0, 0, 1};
     const tool::Vec3 F{t.reaction[0], t.reaction[1], t.reaction[2]};
     t.reaction[6] = tool::dot(F, up);
@@ -271,10 +278,23 @@ std::vector<double> RigidBodies::reactions(MPI_Comm comm) const {
   return all;
 }
 
-void RigidBodies::write_csv(double time, const std::vector<double>& r, int rank) {
-  if (rank != 0) return;
+bool RigidBodies::Tool::row_due(int step, bool record, bool force) const {
+  if (step == last_row_step) return false;
+  return force || (csv_frequency > 0 ? step % csv_frequency == 0 : record);
+}
+
+bool RigidBodies::csv_due(int step, bool record, bool force) const {
+  for (const auto& t : tools_)
+    if (t.row_due(step, record, force)) return true;
+  return false;
+}
+
+void RigidBodies::write_csv(int step, double time, const std::vector<double>& r, int rank, bool record, bool force) {
   for (size_t k = 0; k < tools_.size(); ++k) {
     Tool& t = tools_[k];
+    if (!t.row_due(step, record, force)) continue;
+    t.last_row_step = step;
+    if (rank != 0) continue;
     if (!t.csv) {
       std::vector<std::string> kept;  // a resumed run keeps the rows up to its restart
       if (resume_time_ > -INFINITY)
@@ -287,7 +307,8 @@ void RigidBodies::write_csv(double time, const std::vector<double>& r, int rank)
         }
       t.csv = std::fopen(t.csv_file.c_str(), "w");
       if (!t.csv) throw RunError("cannot write '" + t.csv_file + "'");
-      std::fprintf(t.csv, "time,Fx,Fy,Fz,Mx,My,Mz,normal,rolling,side\n");
+      std::fprintf(t.csv, t.shape == Shape::Wedge ? "time,Fx,Fy,Fz,Mx,My,Mz,thrust,cutting,side\n"
+                                                  : "time,Fx,Fy,Fz,Mx,My,Mz,normal,rolling,side\n");
       for (const auto& l : kept) std::fputs(l.c_str(), t.csv);
     }
     std::fprintf(t.csv, "%.10g", time);

@@ -47,12 +47,19 @@ class RigidBodies {
   double share(size_t k, int c) const { return tools_[k].reaction[c]; }
   // Collective: the reactions summed over ranks (9 per tool: F, M, then normal, rolling, side).
   std::vector<double> reactions(MPI_Comm comm) const;
-  // Rank 0: one CSV row per tool (time, Fx, Fy, Fz, Mx, My, Mz, normal, rolling, side).
-  void write_csv(double time, const std::vector<double>& reactions, int rank);
+  // Whether a tool's CSV row is due at `step`: every Output Frequency steps, or with each Exodus
+  // record (`record`) when it is 0; always when forced (an interrupted run's last step); never
+  // twice for one step.
+  bool csv_due(int step, bool record, bool force) const;
+  // Collective bookkeeping, rank 0 writes: one CSV row for each tool that is due (time, Fx, Fy,
+  // Fz, Mx, My, Mz, normal, rolling, side; a wedge's named columns are thrust, cutting, side).
+  void write_csv(int step, double time, const std::vector<double>& reactions, int rank, bool record, bool force);
   // After a restart at `time`: each CSV keeps its rows up to that time and continues.
   void resume_at(double time) { resume_time_ = time; }
-  // The reaction's components by name: "<Tool>_Force_X" ... "<Tool>_Side_Force".
-  static std::vector<std::string> reaction_names(const std::string& tool);
+  // Tool k's reaction components by name: "<Tool>_Force_X" ... "<Tool>_Moment_Z", then
+  // "<Tool>_Normal_Force", "_Rolling_Force", "_Side_Force" (a wedge: "_Thrust_Force",
+  // "_Cutting_Force", "_Side_Force").
+  std::vector<std::string> reaction_names(size_t k) const;
 
  private:
   enum class Shape { Disc, Cylinder, Sphere, HalfSpace, Wedge };
@@ -72,6 +79,9 @@ class RigidBodies {
     double reaction[9] = {0};          // this rank's share at the last evaluation
     std::FILE* csv = nullptr;
     std::string csv_file;
+    int csv_frequency = 0;             // steps between CSV rows; 0: with the Exodus records
+    int last_row_step = -1;            // the step of the last row (none twice)
+    bool row_due(int step, bool record, bool force) const;
   };
   tool::Vec3 centre(const Tool& t, double time) const;
   double distance(const Tool& t, const tool::Vec3& p, tool::Vec3& n) const;  // p relative to c

@@ -101,7 +101,7 @@ GAP_FACTOR = 0.1         # the tool starts this many dx clear of the workpiece's
 SAFETY = 0.8             # Verlet safety factor (as the Taylor bar)
 PENALTY_FACTOR = 10.0    # tool penalty = PENALTY_FACTOR K / dx^2 (docs: "about 10 K / dx^2")
 RECORDS = 20             # Exodus records (the chip snapshots) over the run
-FORCE_SAMPLES = 500      # rows of the tool CSV over the run (a second, light output list)
+FORCE_SAMPLES = 500      # rows of the tool CSV over the run (the tool's Output Frequency)
 STEADY_FROM = 0.5        # the steady part: tool travel from this fraction of the cut length on
 
 DEFAULTS = dict(speed=20.0, rake=0.0, clearance=7.0, edge_radius=0.035, friction=FRICTION, cut_length=8.0,
@@ -300,6 +300,7 @@ Peridigm:
       Position Z: "0.0"
       Penalty Stiffness: {kpen}
       Friction Coefficient: {mu!r}
+      Output Frequency: {ffreq}
   Boundary Conditions:
     Fixed Node Set: "cutting_fixed.txt"
     Plane Strain:
@@ -333,11 +334,6 @@ Peridigm:
       Von_Mises_Stress: true
       Damage: true
 {dmg_out}      Global_Kinetic_Energy: true
-  Output 2:
-    Output Filename: "cutting_forces"
-    Output Frequency: {ffreq}
-    Output Variables:
-      Global_Kinetic_Energy: true
 """.format(argv=" ".join(sys.argv[1:]), lx=s["lx"] * 1e3, ly=s["ly"] * 1e3, lz=s["lz"] * 1e3, dx_um=s["dx"] * 1e6,
            rake=s["rake"], clear=s["clearance"], r_um=s["edge_radius"] * 1e6, radius=s["edge_radius"], mu=s["friction"],
            speed=s["speed"], h_mm=s["h"] * 1e3, cut_mm=s["cut"] * 1e3, fc=s["measured"][0], ff=s["measured"][1],
@@ -400,8 +396,8 @@ def postprocess(out, results, tag, s, run_info=None):
     F = read_forces(csv_in)
     width_mm = s["lz"] * 1e3
     travel = s["speed"] * F["time"] - s["approach"]  # tool travel since it reached the workpiece (m)
-    fc = F["Fx"] / width_mm   # the material pushes the tool back (+x) against its motion (-x): cutting force
-    ff = F["Fy"] / width_mm   # and up (+y), away from the machined surface: thrust (feed) force
+    fc = F["cutting"] / width_mm  # the material pushes the tool back (+x) against its motion (-x): cutting force
+    ff = F["thrust"] / width_mm   # and up (+y), away from the machined surface: thrust (feed) force
     fz = F["Fz"] / width_mm
     steady = (travel >= STEADY_FROM * s["cut"]) & (travel <= s["cut"] * (1 + 1e-9))
     if not steady.any():
@@ -440,6 +436,9 @@ def postprocess(out, results, tag, s, run_info=None):
     print("  wrote %s" % csv_path)
     result = dict(fc=fc_mean, ff=ff_mean, fc_std=fc_std, ff_std=ff_std, fc_ref=fc_ref, ff_ref=ff_ref,
                   finite=bool(np.all(np.isfinite(fc)) and np.all(np.isfinite(ff))),
+                  # The wedge's named columns for this set-up (cutting along -x, rake face up +y).
+                  named=bool(np.allclose(F["cutting"], F["Fx"], rtol=1e-12, atol=0) and
+                             np.allclose(F["thrust"], F["Fy"], rtol=1e-12, atol=0)),
                   complete=bool(whole))
     chip = chip_summary(out, s)
     result.update(chip)
@@ -697,12 +696,14 @@ def main():
 
 def check(r, fc_tol):
     """The regression test's verdict: the steady cutting force within fc_tol of the measurement, a
-    finite force history, and the whole cut run (no blow-up)."""
+    finite force history, the whole cut run (no blow-up), and the tool CSV's cutting and thrust
+    columns equal to Fx and Fy (the wedge's named components for this set-up)."""
     err = abs(r["fc"] - r["fc_ref"]) / r["fc_ref"]
-    ok = r["finite"] and r["complete"] and err <= fc_tol
-    print("check: cutting force error %.1f%% (limit %.1f%%), %s, %s: %s" % (
+    ok = r["finite"] and r["complete"] and r["named"] and err <= fc_tol
+    print("check: cutting force error %.1f%% (limit %.1f%%), %s, %s, %s: %s" % (
         100 * err, 100 * fc_tol, "finite" if r["finite"] else "NOT FINITE",
-        "whole cut" if r["complete"] else "CUT SHORT", "ok" if ok else "FAILED"))
+        "whole cut" if r["complete"] else "CUT SHORT",
+        "cutting = Fx, thrust = Fy" if r["named"] else "NAMED COLUMNS WRONG", "ok" if ok else "FAILED"))
     sys.exit(0 if ok else 1)
 
 

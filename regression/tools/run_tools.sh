@@ -8,6 +8,8 @@
 #     the tip partly stick and ride along with it); the side force vanishes by symmetry. The sliding
 #     run on 2 ranks gives the same reactions (1e-6).
 #  3. the reactions are also Exodus global variables (Disc_Normal_Force, ...).
+#  4. a tool's own Output Frequency: resting.yaml with Exodus records every 100 steps and the
+#     floor's CSV every 7 steps writes exactly every 7th row of the every-step run's CSV.
 # usage: run_tools.sh KERF MPIEXEC WORKDIR
 set -u
 kerf=$1 mpiexec=$2 work=$3
@@ -27,6 +29,19 @@ weight=$(python3 -c "print(7800.0 * 9810.0 * 2e-9)")
 normal=$(mean resting_Floor.csv normal)
 echo "resting: mean normal reaction $normal N, weight $weight N"
 python3 -c "import sys; sys.exit(abs($normal / $weight - 1) > 0.01)" || fail "mean reaction is not the weight"
+mkdir -p sampled
+sed -e 's/^    Output Frequency: 1$/    Output Frequency: 100/' \
+    -e 's/^      Penalty Stiffness: 1.0e13$/      Penalty Stiffness: 1.0e13\n      Output Frequency: 7/' resting.yaml > sampled/resting.yaml
+grep -q "^      Output Frequency: 7" sampled/resting.yaml || fail "could not write the sampled deck"
+cp two_points.txt sampled/
+(cd sampled && "$kerf" resting.yaml --quiet) || fail "sampled run"
+python3 -c "
+import sys
+every = open('resting_Floor.csv').read().splitlines()
+sampled = open('sampled/resting_Floor.csv').read().splitlines()
+want = every[:1] + every[1::7]
+print('sampled CSV: %d rows (every-step run: %d)' % (len(sampled) - 1, len(every) - 1))
+sys.exit(sampled != want or len(want) < 10)" || fail "the floor's Output Frequency 7 does not write every 7th step"
 
 for mode in roll slide slide_np2; do
   mkdir -p $mode

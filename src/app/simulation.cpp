@@ -394,7 +394,7 @@ void Simulation::build_scene() {
     s.tools = std::make_unique<RigidBodies>(p.sublist("Rigid Bodies"), "Rigid Bodies", cloud, stem);
     // Every output file gets each tool's reaction as global variables.
     for (size_t k = 0; k < s.tools->size(); ++k) {
-      const auto names = RigidBodies::reaction_names(s.tools->name(k));
+      const auto names = s.tools->reaction_names(k);
       for (size_t c = 0; c < names.size(); ++c) {
         auto v = std::make_unique<OutputVariable>();
         v->name = names[c];

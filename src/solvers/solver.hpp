@@ -29,14 +29,23 @@ struct RunControl {
   long long steps_taken = 0;
   double force_seconds = 0;    // wall time in internal-force evaluation
 
-  RigidBodies* tools = nullptr;  // their reactions go to CSV files at every output record
+  RigidBodies* tools = nullptr;  // their reactions go to CSV files (RigidBodies::csv_due)
   MPI_Comm comm = MPI_COMM_WORLD;
 
   void write_outputs(int step, double time, bool force = false) {
-    if (tools && (force || output_due(step))) tools->write_csv(time, tools->reactions(comm), output_context.rank);
+    if (tools) {
+      const bool record = exodus_due(step);
+      if (tools->csv_due(step, record, force))
+        tools->write_csv(step, time, tools->reactions(comm), output_context.rank, record, force);
+    }
     for (auto& o : *outputs) o->write(step, time, output_context, force);
   }
+  // Whether anything (an Exodus record or a tool's CSV row) is written at `step`.
   bool output_due(int step) const {
+    const bool record = exodus_due(step);
+    return record || (tools && tools->csv_due(step, record, false));
+  }
+  bool exodus_due(int step) const {
     for (const auto& o : *outputs)
       if (o->due(step)) return true;
     return false;
