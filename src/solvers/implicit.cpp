@@ -5,6 +5,10 @@
 // and Newton on R = beta dt^2 (rho a - f - b) = 0 over the free DOFs (prescribed DOFs take their
 // increment), converged when |R|_2 <= Absolute Tolerance (Peridigm's test). The Newton matrix is
 // V rho / (beta dt^2) + K with the stiffness K = -d(V f)/du of implicit_system.hpp.
+// Rate-form (correspondence) materials see the time step as a load step (Scene::rate_dt): their
+// rate is the step's displacement increment over dt, v_rate = (u - u_n) / dt, the rate the
+// trapezoidal rule (beta 1/4, gamma 1/2) integrates exactly, and the finite-difference tangent
+// products perturb it consistently; the Newmark velocity is restored after each evaluation.
 #include "core/errors.hpp"
 #include "solvers/implicit_support.hpp"
 #include "solvers/implicit_system.hpp"
@@ -65,9 +69,12 @@ class Implicit : public Solver {
     const double* vol = s.fields.get(field::volume);
     const double* rho = s.fields.get(field::density);
     BCState bc = s.bc_state();
-    for (const auto& b : s.blocks)
-      if (b.material->rate_form())
-        throw NotSupported(path_, "Implicit", "with a rate-form (correspondence) material on block " + b.name + "; use QuasiStatic or Verlet");
+    bool rate_form = false;
+    for (const auto& b : s.blocks) rate_form = rate_form || b.material->rate_form();
+    struct RateStepGuard {  // no load-step rate outside this solver, even when it throws
+      Scene& s;
+      ~RateStepGuard() { s.rate_dt = 0.0, s.rate_origin = nullptr; }
+    } rate_guard{s};
     ImplicitSystem system(s, linear_);
     const bool log = s.rank == 0 && !rc.quiet;
     // u, v and a of the last step are in the field store: a resumed list goes on from there.
@@ -88,7 +95,7 @@ class Implicit : public Solver {
     if (log)
       std::fprintf(stderr, "Implicit: dt = %s s, %lld steps, %lld unknowns, %s\n", fmt6(dt).c_str(), nsteps,
                    system.global_rows(), linear_.matrix_free ? "matrix-free tangent" : "assembled stiffness matrix");
-    std::vector<double> u2(n3), v2(n3), R(n3), rhs(n3), d(n3), mass(n3), du(n3);
+    std::vector<double> u2(n3), v2(n3), R(n3), rhs(n3), d(n3), mass(n3), du(n3), u_start(rate_form ? n3 : 0);
     std::vector<char> prescribed(n3);
     for (int q = 0; q < n3; ++q) mass[q] = vol[q / 3] * rho[q / 3] / bdt2;
     long long linear_total = 0;
@@ -101,6 +108,10 @@ class Implicit : public Solver {
       std::fill(du.begin(), du.end(), 0.0);
       std::fill(prescribed.begin(), prescribed.end(), 0);
       for (auto& c : s.conditions) c->set_displacement_increment(bc, t_old, t_new, du.data(), prescribed.data());
+      if (rate_form) {
+        std::copy(u, u + n3, u_start.begin());
+        s.rate_dt = dt, s.rate_origin = u_start.data();
+      }
       for (int q = 0; q < n3; ++q) u[q] = prescribed[q] ? u[q] + du[q] : u2[q];
       double norm = residual(s, rc, t_new, u2, v2, prescribed, R);
       std::ostringstream history;
@@ -130,6 +141,7 @@ class Implicit : public Solver {
                        history.str() + ". The outputs hold the steps before it. Try a smaller 'Fixed dt' or a larger "
                        "'Maximum Solver Iterations'.");
       for (int q = 0; q < n3; ++q) y[q] = x[q] + u[q];
+      s.rate_dt = 0.0, s.rate_origin = nullptr;
       s.fields.advance_state();
       rc.output_context.residual_norm = norm;
       rc.output_context.residual_tolerance = tolerance_;
@@ -156,7 +168,7 @@ class Implicit : public Solver {
 
  private:
   // From u: the Newmark a and v, the forces, and R = beta dt^2 (rho a - f - b) on free DOFs;
-  // returns |R|_2 over all ranks (infinite when not finite).
+  // returns |R|_2 over all ranks (infinite when not finite or when a point is inverted).
   double residual(Scene& s, RunControl& rc, double t, const std::vector<double>& u2, const std::vector<double>& v2,
                   const std::vector<char>& prescribed, std::vector<double>& R) const {
     const int n3 = 3 * s.dec.num_owned;
@@ -173,6 +185,10 @@ class Implicit : public Solver {
       y[q] = x[q] + u[q];
     }
     timed_force(s, rc);
+    // A rate-form material's evaluation set v to the step's mean rate (Scene::rate_dt): the
+    // Newmark velocity again.
+    if (s.rate_dt > 0)
+      for (int q = 0; q < n3; ++q) v[q] = v2[q] + gamma_ * dt * a[q];
     s.compute_body_force(t);
     const double* f = s.fields.get(field::force_density);
     const double* b = s.has_body_force ? s.fields.get(field::body_force) : nullptr;
@@ -181,6 +197,8 @@ class Implicit : public Solver {
       R[q] = prescribed[q] ? 0.0 : bdt2 * (rho[q / 3] * a[q] - f[q] - (b ? b[q] : 0.0));
       sum += R[q] * R[q];
     }
+    // A point the iterate inverts (det F <= 0) makes the state inadmissible, not released.
+    if (s.inverted_points > 0) sum = INFINITY;
     double total = 0.0;
     MPI_Allreduce(&sum, &total, 1, MPI_DOUBLE, MPI_SUM, s.comm);
     const double norm = std::sqrt(total);

@@ -46,7 +46,7 @@ void Scene::evaluate_internal_force(double dt, bool update_damage) {
   inverted_points = 0;
   if (rate_dt > 0) {
     const double* x = fields.get(field::coordinates);
-    const double* u = fields.get(field::displacement);
+    const double* u = rate_origin ? rate_origin : fields.get(field::displacement);
     const double* y = fields.get(field::current_position);
     double* v = fields.get(field::velocity);
     for (int k = 0; k < 3 * dec.num_owned; ++k) v[k] = (y[k] - x[k] - u[k]) / rate_dt;

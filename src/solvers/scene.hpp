@@ -55,6 +55,10 @@ class Scene {
   // displacement increment of the step over this duration, v = (y - x - u) / rate_dt, and passes it
   // as the time step, so rate-form models (correspondence) see the load step as Peridigm's do.
   double rate_dt = 0;
+  // With rate_dt: the displacement the increment is measured from (null: the displacement field,
+  // the last converged state of a quasi-static solver; Implicit, which iterates on that field,
+  // points it at its copy of the step's start).
+  const double* rate_origin = nullptr;
   // Points of this rank the last force evaluation of a load step found inverted (det F <= 0):
   // the state is inadmissible (BlockContext::inverted_points).
   long long inverted_points = 0;
