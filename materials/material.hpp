@@ -61,6 +61,9 @@ class Material {
   // True for rate-form models (correspondence): their stress update integrates the velocity
   // gradient over the step, so a solver must supply a velocity consistent with the step.
   virtual bool rate_form() const { return false; }
+  // Bytes this model keeps on this rank in arrays over bonds, beyond the field store (a cache of
+  // reference quantities, a frozen tangent): the run summary's bytes per bond include them.
+  virtual double bond_bytes() const { return 0.0; }
 
   virtual double density() const = 0;
   // Bulk modulus for the Silling-Askari stable time step estimate.

@@ -56,12 +56,14 @@ Body lattice(int n, double horizon, double dx = 1.0) {
 
 struct PalsState {
   std::vector<double> lambda, tau, on, sn, m, dsum;
+  std::vector<double> cache_bonds, cache_key;  // the force loop's pals::BondCache
   pals::ReferenceState view() {
     pals::ReferenceState s;
     s.lambda = lambda.data(), s.tau = tau.data(), s.omega_norm = on.data(), s.sigma_norm = sn.data();
     s.m = m.data(), s.damage_sum = dsum.data();
     return s;
   }
+  pals::BondCache cache() { return {cache_bonds.data(), cache_key.data()}; }
 };
 
 template <class W0, class S0>
@@ -70,6 +72,8 @@ PalsState reference(const Body& b, const float* damage, const W0& w0, const S0& 
   const int n = b.n();
   st.lambda.assign(6 * n, -9), st.tau.assign(6 * n, -9), st.on.assign(n, -9), st.sn.assign(n, -9), st.m.assign(n, -9),
       st.dsum.assign(n, -9);
+  st.cache_bonds.assign(pals::kCachedPerBond * b.neighbors.size(), -9);
+  st.cache_key.assign(pals::kCacheKey * n, std::nan(""));
   pals::reference_state(0, n, b.offsets.data(), b.neighbors.data(), b.x.data(), b.vol.data(), damage, b.h.data(), w0, s0,
                         st.view());
   return st;
@@ -89,7 +93,7 @@ PalsOut run_pals(const Body& b, PalsState& st, const float* damage, double K, do
   for (int i = 0; i < n; ++i) widest = std::max(widest, b.offsets[i + 1] - b.offsets[i]);
   std::vector<double> scratch(8 * static_cast<size_t>(widest) + 8);
   pals::dilatation_and_force(0, n, b.offsets.data(), b.neighbors.data(), b.x.data(), b.y.data(), b.vol.data(), damage,
-                             b.h.data(), K, G, w0, s0, st.view(), o.theta.data(), o.p.data(), o.f.data(), o.w.data(),
+                             b.h.data(), K, G, w0, s0, st.view(), st.cache(), o.theta.data(), o.p.data(), o.f.data(), o.w.data(),
                              o.energy.data(), scratch.data(), &o.recomputed);
   return o;
 }
@@ -338,6 +342,49 @@ TEST(PalsKernels, BrokenBondsRecomputeMultipliersAndKeepTheLocalResponse) {
   }
 }
 
+TEST(PalsKernels, BondCacheFollowsTheMultipliers) {
+  // The force loop's per-bond reference quantities (pals::BondCache) are formed once and reused;
+  // when a point's multipliers change outside the loop (a checkpoint's restore, a quasi-static
+  // retry) they are formed again, so a warm cache gives the forces of a cold one bit for bit.
+  // Checked on a 7^3 lattice under a random deformation: warm and cold agree; after the
+  // multipliers of every point are replaced by those of a damaged neighborhood (computed outside
+  // the kernel) warm and cold agree again and differ from the first forces.
+  Body b = lattice(7, 3.015);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1e-3, 1e-3);
+  for (auto& yk : b.y) yk += u(rng);
+  const double K = 5.0, G = 2.0;
+  PalsState st = reference(b, nullptr, kOne, kOne);
+  st.dsum.clear();  // Keep: the kernel never recomputes, the cache is all that can go stale
+  auto forces = [&](PalsState& s) {
+    pals::ReferenceState v = s.view();
+    v.damage_sum = nullptr;
+    PalsOut o;
+    const int n = b.n();
+    o.theta.assign(n, -1), o.p.assign(n, -1), o.f.assign(3 * n, 0.0), o.w.assign(n, -1), o.energy.assign(n, -1);
+    std::vector<double> scratch(8 * b.neighbors.size());
+    pals::dilatation_and_force(0, n, b.offsets.data(), b.neighbors.data(), b.x.data(), b.y.data(), b.vol.data(), nullptr,
+                               b.h.data(), K, G, kOne, kOne, v, s.cache(), o.theta.data(), o.p.data(), o.f.data(),
+                               o.w.data(), o.energy.data(), scratch.data(), nullptr);
+    return o.f;
+  };
+  auto cold = [&](PalsState s) {
+    std::fill(s.cache_key.begin(), s.cache_key.end(), std::nan(""));
+    return forces(s);
+  };
+  const std::vector<double> first = forces(st);
+  EXPECT_EQ(forces(st), first) << "a warm cache gives the first forces";
+  EXPECT_EQ(cold(st), first);
+  // New multipliers from outside the kernel: those of every point with a third of its bonds broken.
+  std::vector<float> damage(b.neighbors.size(), 0.0f);
+  for (size_t k = 0; k < damage.size(); k += 3) damage[k] = 1.0f;
+  const PalsState damaged = reference(b, damage.data(), kOne, kOne);
+  st.lambda = damaged.lambda, st.tau = damaged.tau;
+  const std::vector<double> again = forces(st);
+  EXPECT_EQ(again, cold(st)) << "the warm cache was not formed again from the new multipliers";
+  EXPECT_NE(again, first);
+}
+
 TEST(PalsKernels, CubeSurfaceModuliAgainstLps) {
   // A 12^3 lattice (delta = 3.015 dx) in uniaxial strain u = eps x and in simple shear u = gamma y
   // e_x: the effective modulus 2 W / eps^2 of every point against the local value (K + 4G/3, G).
@@ -531,7 +578,7 @@ TEST(PalsKernels, BreakingInTheForceLoopEqualsTheSeparatePass) {
   got.theta.assign(n, -1), got.p.assign(n, -1), got.f.assign(3 * n, 0.0), got.w.assign(n, -1), got.energy.assign(n, -1);
   std::vector<double> scratch(8 * b.neighbors.size());
   pals::dilatation_and_force(0, n, b.offsets.data(), b.neighbors.data(), b.x.data(), b.y.data(), b.vol.data(),
-                             fused.data(), b.h.data(), K, G, kOne, kOne, st_fused.view(), got.theta.data(),
+                             fused.data(), b.h.data(), K, G, kOne, kOne, st_fused.view(), st_fused.cache(), got.theta.data(),
                              got.p.data(), got.f.data(), got.w.data(), got.energy.data(), scratch.data(),
                              &got.recomputed, &breaking);
   EXPECT_EQ(breaking.broken, broken);

@@ -68,6 +68,7 @@ class Elastic : public Material {
     });
   }
   bool breaks_bonds_by_stretch() const override { return true; }
+  double bond_bytes() const override { return sizeof(double) * static_cast<double>(linearized_.size()); }
 
   bool has_tangent() const override { return true; }
   void add_tangent(const BlockContext& b, TangentSink& sink) override {

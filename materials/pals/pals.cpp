@@ -11,6 +11,7 @@
 #include "materials/pals/pals_kernels.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace kerf {
@@ -70,6 +71,11 @@ class Pals : public Material {
     int largest = 0;
     for (int i = b.begin; i < b.end; ++i) largest = std::max(largest, b.offsets[i + 1] - b.offsets[i]);
     scratch_.assign(8 * static_cast<size_t>(largest) + 8, 0.0);
+    // Over the rank's whole neighbor list (a material may serve several blocks); NaN keys: every
+    // point's bonds are formed at their first force evaluation, from the multipliers then in the
+    // field store (those of a restored checkpoint included).
+    cache_bonds_.assign(pals::kCachedPerBond * static_cast<size_t>(b.offsets[b.num_owned]), 0.0);
+    cache_key_.assign(pals::kCacheKey * static_cast<size_t>(b.num_owned), std::nan(""));
     with_influence([&](const auto& w0, const auto& s0) {
       pals::reference_state(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates), f.get(field::volume),
                             damage(f), f.get(field::horizon), w0, s0, state(f));
@@ -83,12 +89,14 @@ class Pals : public Material {
     with_influence([&](const auto& w0, const auto& s0) {
       pals::dilatation_and_force(b.begin, b.end, b.offsets, b.neighbors, f.get(field::coordinates),
                                  f.get(field::current_position), f.get(field::volume), damage(f), f.get(field::horizon),
-                                 c_.bulk, c_.shear, w0, s0, state(f), f.get(pals_field::dilatation),
+                                 c_.bulk, c_.shear, w0, s0, state(f), pals::BondCache{cache_bonds_.data(), cache_key_.data()},
+                                 f.get(pals_field::dilatation),
                                  f.get(pals_field::pressure), f.get(field::force_density), density, energy,
                                  scratch_.data(), nullptr, b.breaking);
     });
   }
   bool breaks_bonds_by_stretch() const override { return true; }
+  double bond_bytes() const override { return sizeof(double) * static_cast<double>(cache_bonds_.size()); }
 
   double density() const override { return density_; }
   double bulk_modulus() const override { return c_.bulk; }
@@ -126,6 +134,9 @@ class Pals : public Material {
   ElasticConstants c_;
   InfluenceFunction omega0_, sigma0_;
   std::vector<double> scratch_;  // per-bond records of one neighborhood (see pals_kernels.hpp)
+  // The bonds' reference quantities of the force loop and what they were formed from
+  // (pals::BondCache): 32 bytes per bond.
+  std::vector<double> cache_bonds_, cache_key_;
 };
 
 }  // namespace

@@ -302,12 +302,58 @@ inline BondTerms<T> bond_terms(const Influence& c, T a, T b, T cc, T zeta2, T ze
   return r;
 }
 
+// The force loop's per-bond reference quantities, which change only with the point's multipliers
+// and normalizations: kCachedPerBond doubles per bond, |xi|, omega_b, sigma_b and the PALS-pressure
+// factor 2G sigma_b |xi| / 3, by bond_terms' arithmetic (so the forces are the same to the bit as
+// when they are formed in the loop, which costs two of its three divisions and one of its two
+// square roots per bond). `key` keeps, per point, the multipliers and normalizations its bonds'
+// values were formed from (kCacheKey doubles; NaN: never formed): dilatation_and_force forms a
+// point's values again whenever its reference state no longer matches them, whoever changed it
+// (a recomputation after damage, a checkpoint's restore).
+constexpr int kCachedPerBond = 4, kCacheKey = 2 * kMultipliers + 2;
+struct BondCache {
+  double* bonds = nullptr;  // kCachedPerBond per bond, indexed like the neighbor list
+  double* key = nullptr;    // kCacheKey per point
+};
+
+inline bool cache_matches(int i, const ReferenceState& s, const BondCache& c) {
+  const double* key = c.key + kCacheKey * i;
+  const double* lambda = s.lambda + kMultipliers * i;
+  const double* tau = s.tau + kMultipliers * i;
+  for (int k = 0; k < kMultipliers; ++k)
+    if (!(key[k] == lambda[k]) || !(key[kMultipliers + k] == tau[k])) return false;
+  return key[2 * kMultipliers] == s.omega_norm[i] && key[2 * kMultipliers + 1] == s.sigma_norm[i];
+}
+
+template <class Omega0, class Sigma0>
+void cache_point(int i, const int* offsets, const int* neighbors, const double* x, double horizon, const Omega0& omega0,
+                 const Sigma0& sigma0, const ReferenceState& s, double two_mu, const BondCache& c) {
+  const double* lambda = s.lambda + kMultipliers * i;
+  const double* tau = s.tau + kMultipliers * i;
+  const Influence coeff{lambda, tau, s.omega_norm[i], s.sigma_norm[i], two_mu};
+  const double* xi = x + 3 * i;
+  for (int b = offsets[i]; b < offsets[i + 1]; ++b) {
+    const int j = neighbors[b];
+    const double a = x[3 * j] - xi[0], bb = x[3 * j + 1] - xi[1], cc = x[3 * j + 2] - xi[2];
+    const double zeta2 = a * a + bb * bb + cc * cc, zeta = std::sqrt(zeta2);
+    const BondTerms<double> r =
+        bond_terms(coeff, a, bb, cc, zeta2, zeta, zeta, omega0(zeta, horizon), sigma0(zeta, horizon), 1.0, 1.0);
+    double* out = c.bonds + kCachedPerBond * static_cast<size_t>(b);
+    out[0] = zeta, out[1] = r.omega, out[2] = r.sigma, out[3] = two_mu * (r.sigma * zeta) / 3.0;
+  }
+  double* key = c.key + kCacheKey * i;
+  std::copy(lambda, lambda + kMultipliers, key);
+  std::copy(tau, tau + kMultipliers, key + kMultipliers);
+  key[2 * kMultipliers] = s.omega_norm[i], key[2 * kMultipliers + 1] = s.sigma_norm[i];
+}
+
 // Dilatation, PALS pressure and force of each point in one visit of its bonds, and optionally the
 // energy density W_i (J/m^3, Peridigm's Stored_Elastic_Energy_Density) and the energy W_i V_i (J).
 // With bond damage, a point whose damage sum differs from the one its reference state was
 // computed with gets its multipliers and weighted volume recomputed from its surviving bonds
 // first (only such points: a contiguous float sum per point otherwise); `recomputed` (may be
-// null) counts them. `scratch`: 8 doubles per bond of the largest neighborhood. `breaking` (may
+// null) counts them. `cache`: the bonds' reference quantities (BondCache; formed here where
+// missing or stale). `scratch`: 8 doubles per bond of the largest neighborhood. `breaking` (may
 // be null): a stretch criterion applied to each bond in loop 1 before its damage is read
 // (core/stretch_breaking.hpp); a point that loses a bond there is visited again, so that its
 // reference state is recomputed first, as after a separate damage pass.
@@ -315,7 +361,8 @@ template <class Omega0, class Sigma0>
 void dilatation_and_force(int begin, int end, const int* offsets, const int* neighbors, const double* x,
                           const double* y, const double* volume, const float* bond_damage, const double* horizon,
                           double bulk, double shear, const Omega0& omega0, const Sigma0& sigma0,
-                          const ReferenceState& s, double* theta, double* pressure, double* force_density,
+                          const ReferenceState& s, const BondCache& cache, double* theta, double* pressure,
+                          double* force_density,
                           double* energy_density, double* energy, double* scratch, int* recomputed,
                           StretchBreaking* breaking = nullptr) {
   const double two_mu = 2.0 * shear;
@@ -334,53 +381,61 @@ void dilatation_and_force(int begin, int end, const int* offsets, const int* nei
           if (recomputed) ++*recomputed;
         }
       }
-      const double* lambda = s.lambda + kMultipliers * i;
-      const double* tau = s.tau + kMultipliers * i;
-      const double on = s.omega_norm[i], sn = s.sigma_norm[i], hi = horizon[i];
+      if (!cache_matches(i, s, cache)) cache_point(i, offsets, neighbors, x, horizon[i], omega0, sigma0, s, two_mu, cache);
       const double* xi = x + 3 * i;
       const double* yi = y + 3 * i;
-      // Loop 1: bond geometry, influence functions, theta and S, two bonds at a time
-      // (packed SSE2 square roots and divisions, core/simd.hpp); the sums stay in bond order.
+      const double* cb = cache.bonds + kCachedPerBond * static_cast<size_t>(first);
+      // Loop 1: deformed bonds, theta and S, two bonds at a time (packed SSE2 square roots,
+      // core/simd.hpp), with the reference quantities from the cache; the sums stay in bond order.
+      // The terms are bond_terms' mu omega |xi| e V and -mu (2G sigma |xi| / 3) e V.
       th = 0.0, dev = 0.0;
       broke = false;
-      const Influence coeff{lambda, tau, on, sn, two_mu};
       int b = 0;
       for (; b + 2 <= count; b += 2) {
         const int j0 = nbr[b], j1 = nbr[b + 1];
-        const BondPair g = gather_bond_pair(x, y, i, j0, j1);
-        const v2d zeta2 = g.dx * g.dx + g.dy * g.dy + g.dz * g.dz, zeta = sqrt2(zeta2);
-        const v2d len2 = g.ex * g.ex + g.ey * g.ey + g.ez * g.ez, len = sqrt2(len2);
+        const v2d ex = {y[3 * j0] - yi[0], y[3 * j1] - yi[0]}, ey = {y[3 * j0 + 1] - yi[1], y[3 * j1 + 1] - yi[1]},
+                  ez = {y[3 * j0 + 2] - yi[2], y[3 * j1 + 2] - yi[2]};
+        const v2d len2 = ex * ex + ey * ey + ez * ez, len = sqrt2(len2);
         if (breaking) {
-          broke |= breaking->apply(first + b, len2[0], zeta2[0]);
-          broke |= breaking->apply(first + b + 1, len2[1], zeta2[1]);
+          for (int l = 0; l < 2; ++l) {
+            const int j = nbr[b + l];
+            const double dx = x[3 * j] - xi[0], dy = x[3 * j + 1] - xi[1], dz = x[3 * j + 2] - xi[2];
+            broke |= breaking->apply(first + b + l, len2[l], dx * dx + dy * dy + dz * dz);
+          }
         }
-        const v2d w0 = {omega0(zeta[0], hi), omega0(zeta[1], hi)}, s0 = {sigma0(zeta[0], hi), sigma0(zeta[1], hi)};
+        const double* c0 = cb + kCachedPerBond * b;
+        const double* c1 = c0 + kCachedPerBond;
+        const v2d zeta = {c0[0], c1[0]}, omega = {c0[1], c1[1]}, sigma = {c0[2], c1[2]}, pdev = {c0[3], c1[3]};
         const v2d mu = dmg ? v2d{1.0 - dmg[b], 1.0 - dmg[b + 1]} : v2d{1.0, 1.0};
-        const BondTerms<v2d> r = bond_terms(coeff, g.dx, g.dy, g.dz, zeta2, zeta, len, w0, s0, mu, v2d{volume[j0], volume[j1]});
-        th += r.theta_term[0];
-        th += r.theta_term[1];
-        dev += r.pressure_term[0];
-        dev += r.pressure_term[1];
+        const v2d vj = {volume[j0], volume[j1]};
+        const v2d e = len - zeta;
+        const v2d theta_term = mu * omega * zeta * e * vj, pressure_term = -mu * pdev * e * vj;
+        th += theta_term[0];
+        th += theta_term[1];
+        dev += pressure_term[0];
+        dev += pressure_term[1];
         for (int l = 0; l < 2; ++l) {
           double* sb = scratch + 8 * (b + l);
-          sb[0] = zeta[l], sb[1] = r.e[l], sb[2] = len[l], sb[3] = g.ex[l], sb[4] = g.ey[l], sb[5] = g.ez[l];
-          sb[6] = r.omega[l], sb[7] = r.sigma[l];
+          sb[0] = zeta[l], sb[1] = e[l], sb[2] = len[l], sb[3] = ex[l], sb[4] = ey[l], sb[5] = ez[l];
+          sb[6] = omega[l], sb[7] = sigma[l];
         }
       }
       for (; b < count; ++b) {
         const int j = nbr[b];
-        const double a = x[3 * j] - xi[0], bb = x[3 * j + 1] - xi[1], c = x[3 * j + 2] - xi[2];
         const double ex = y[3 * j] - yi[0], ey = y[3 * j + 1] - yi[1], ez = y[3 * j + 2] - yi[2];
-        const double zeta2 = a * a + bb * bb + c * c, zeta = std::sqrt(zeta2);
         const double len2 = ex * ex + ey * ey + ez * ez, len = std::sqrt(len2);
-        if (breaking) broke |= breaking->apply(first + b, len2, zeta2);
+        if (breaking) {
+          const double dx = x[3 * j] - xi[0], dy = x[3 * j + 1] - xi[1], dz = x[3 * j + 2] - xi[2];
+          broke |= breaking->apply(first + b, len2, dx * dx + dy * dy + dz * dz);
+        }
+        const double* cj = cb + kCachedPerBond * b;
+        const double zeta = cj[0], omega = cj[1], sigma = cj[2], pdev = cj[3];
         const double mu = dmg ? 1.0 - dmg[b] : 1.0;
-        const BondTerms<double> r =
-            bond_terms(coeff, a, bb, c, zeta2, zeta, len, omega0(zeta, hi), sigma0(zeta, hi), mu, volume[j]);
-        th += r.theta_term;
-        dev += r.pressure_term;
+        const double e = len - zeta;
+        th += mu * omega * zeta * e * volume[j];
+        dev += -mu * pdev * e * volume[j];
         double* sb = scratch + 8 * b;
-        sb[0] = zeta, sb[1] = r.e, sb[2] = len, sb[3] = ex, sb[4] = ey, sb[5] = ez, sb[6] = r.omega, sb[7] = r.sigma;
+        sb[0] = zeta, sb[1] = e, sb[2] = len, sb[3] = ex, sb[4] = ey, sb[5] = ez, sb[6] = omega, sb[7] = sigma;
       }
       // Bonds that broke in this loop change the reference state it used: again (no bond
       // breaks on the second visit, the positions being the same).

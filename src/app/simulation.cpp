@@ -681,9 +681,11 @@ void Simulation::run() {
   getrusage(RUSAGE_SELF, &usage);
   long rss_kb = usage.ru_maxrss, rss_total_kb = 0;
   MPI_Reduce(&rss_kb, &rss_total_kb, 1, MPI_LONG, MPI_SUM, 0, comm_);
-  // Bond storage: neighbor ids plus every per-bond field (offsets are per point).
+  // Bond storage: neighbor ids plus every per-bond field (offsets are per point), and the arrays
+  // over bonds the models keep themselves (Material::bond_bytes).
   double bond_bytes = static_cast<double>(scene_->dec.bonds.num_bonds()) *
                       (sizeof(int) + sizeof(float) * scene_->fields.num_bond_fields());
+  for (const auto& m : scene_->materials) bond_bytes += m->bond_bytes();
   double bond_bytes_total = 0;
   MPI_Reduce(&bond_bytes, &bond_bytes_total, 1, MPI_DOUBLE, MPI_SUM, 0, comm_);
   if (rank_ == 0 && !options_.quiet) {
