@@ -4,6 +4,8 @@
 #include "solvers/scene.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -161,16 +163,19 @@ RigidBodies::~RigidBodies() {
     if (t.csv) std::fclose(t.csv);
 }
 
+// The named components 6..8 of a tool's reaction: a wedge's are those of cutting.
+const std::array<const char*, 3>& RigidBodies::component_names(const Tool& t) {
+  static const std::array<const char*, 3> rolling{"Normal", "Rolling", "Side"}, cutting{"Thrust", "Cutting", "Side"};
+  return t.shape == Shape::Wedge ? cutting : rolling;
+}
+
 std::vector<std::string> RigidBodies::reaction_names(size_t k) const {
   std::string base = tools_[k].name;
   for (char& c : base)
     if (c == ' ') c = '_';
-  const bool wedge = tools_[k].shape == Shape::Wedge;
   std::vector<std::string> n;
   for (const char* s : {"_Force_X", "_Force_Y", "_Force_Z", "_Moment_X", "_Moment_Y", "_Moment_Z"}) n.push_back(base + s);
-  n.push_back(base + (wedge ? "_Thrust_Force" : "_Normal_Force"));
-  n.push_back(base + (wedge ? "_Cutting_Force" : "_Rolling_Force"));
-  n.push_back(base + "_Side_Force");
+  for (const char* c : component_names(tools_[k])) n.push_back(base + "_" + c + "_Force");
   return n;
 }
 
@@ -307,8 +312,12 @@ void RigidBodies::write_csv(int step, double time, const std::vector<double>& r,
         }
       t.csv = std::fopen(t.csv_file.c_str(), "w");
       if (!t.csv) throw RunError("cannot write '" + t.csv_file + "'");
-      std::fprintf(t.csv, t.shape == Shape::Wedge ? "time,Fx,Fy,Fz,Mx,My,Mz,thrust,cutting,side\n"
-                                                  : "time,Fx,Fy,Fz,Mx,My,Mz,normal,rolling,side\n");
+      std::string header = "time,Fx,Fy,Fz,Mx,My,Mz";
+      for (const char* c : component_names(t)) {
+        header += ',';
+        for (const char* q = c; *q; ++q) header += static_cast<char>(std::tolower(static_cast<unsigned char>(*q)));
+      }
+      std::fprintf(t.csv, "%s\n", header.c_str());
       for (const auto& l : kept) std::fputs(l.c_str(), t.csv);
     }
     std::fprintf(t.csv, "%.10g", time);

@@ -19,6 +19,7 @@
 #include <Teuchos_ParameterList.hpp>
 #include <mpi.h>
 
+#include <array>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -83,6 +84,7 @@ class RigidBodies {
     int last_row_step = -1;            // the step of the last row (none twice)
     bool row_due(int step, bool record, bool force) const;
   };
+  static const std::array<const char*, 3>& component_names(const Tool& t);
   tool::Vec3 centre(const Tool& t, double time) const;
   double distance(const Tool& t, const tool::Vec3& p, tool::Vec3& n) const;  // p relative to c
   std::vector<Tool> tools_;

@@ -71,10 +71,7 @@ class Implicit : public Solver {
     BCState bc = s.bc_state();
     bool rate_form = false;
     for (const auto& b : s.blocks) rate_form = rate_form || b.material->rate_form();
-    struct RateStepGuard {  // no load-step rate outside this solver, even when it throws
-      Scene& s;
-      ~RateStepGuard() { s.rate_dt = 0.0, s.rate_origin = nullptr; }
-    } rate_guard{s};
+    RateStepGuard rate_guard{s};
     ImplicitSystem system(s, linear_);
     const bool log = s.rank == 0 && !rc.quiet;
     // u, v and a of the last step are in the field store: a resumed list goes on from there.

@@ -35,6 +35,14 @@ inline void timed_force(Scene& s, RunControl& rc) {
   rc.force_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// While a solver lets rate-form materials see its steps as load steps (Scene::rate_dt,
+// Scene::rate_origin): puts the scene back to plain time steps when the solver leaves, even by
+// an exception.
+struct RateStepGuard {
+  Scene& s;
+  ~RateStepGuard() { s.rate_dt = 0.0, s.rate_origin = nullptr; }
+};
+
 // True on every rank when any rank has seen SIGINT/SIGTERM (checked once per step).
 inline bool any_rank_interrupted(MPI_Comm comm) {
   int mine = interrupt_requested(), any = 0;

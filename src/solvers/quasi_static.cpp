@@ -254,10 +254,7 @@ class QuasiStatic : public Solver {
     long long linear_total = 0;
     std::string history;  // residual histories of the attempts of the current load step
     double t_prev = times.front();
-    struct RateStepGuard {  // rate-form materials see each load step as a time step (Scene::rate_dt)
-      Scene& s;
-      ~RateStepGuard() { s.rate_dt = 0.0; }
-    } rate_guard{s};
+    RateStepGuard rate_guard{s};  // rate-form materials see each load step as a time step
     for (size_t k = 1; k < times.size(); ++k) {
       const double t = times[k], dt = t - t_prev;
       s.rate_dt = dt;
