@@ -1,6 +1,7 @@
-"""What the scene scripts (taylor_bar/taylor_bar.py, orthogonal_cutting/cutting.py) share: YAML
-values for the decks they write, the run summary from kerf's log, and reading Kerf's Exodus files
-through ncdump (Debian's netcdf-bin; no netCDF4 module needed)."""
+"""What the scene scripts (taylor_bar/taylor_bar.py, orthogonal_cutting/cutting.py,
+lcm_disc_cutter/lcm.py) share: YAML values for the decks they write, the kerf command line on one
+or more ranks, the run summary from kerf's log, and reading Kerf's Exodus files through ncdump
+(Debian's netcdf-bin; no netCDF4 module needed)."""
 import os
 import re
 import subprocess
@@ -33,6 +34,15 @@ def ncdump_vars(path, names):
             out[name] = np.array([float(v) if v.strip() != "_" else np.nan
                                   for v in body.replace("\n", " ").split(",") if v.strip()])
     return out
+
+
+def kerf_command(kerf, deck, ranks=1, *options):
+    """The command that runs the kerf binary on a deck, under mpirun when ranks > 1 (as root and
+    with more ranks than cores allowed, as on the project's CI machines)."""
+    cmd = [os.path.abspath(kerf), deck] + list(options)
+    if ranks > 1:
+        cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-n", str(ranks)] + cmd
+    return cmd
 
 
 def run_kerf(cmd, folder):

@@ -15,6 +15,9 @@ time), OUT/lcm_forces.png and OUT/lcm_force_time.png; each run's files stay in O
 """
 import argparse, csv, math, os, subprocess, sys, time
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from scene_tools import kerf_command  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 R = 0.2159  # disc radius (m)
 
@@ -59,7 +62,7 @@ MATERIALS = {"lps": 'Material Model: "Elastic"', "pals": 'Material Model: "Pals"
              "pals-keep": 'Material Model: "Pals"\n      Damaged Multipliers: "Keep"'}
 
 
-def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, material="lps"):
+def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, material="lps", contact_radius=0.6):
     v = VARIANTS[variant]
     dx = v["dx"]
     horizon = 3.2 * dx  # the paper's delta / dx (16 mm / 5 mm), kept at every spacing
@@ -74,7 +77,7 @@ def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, mate
         "DAMAGE\n": DAMAGE[damage] or "", "HALFLY": repr(v["ly"] / 2), "HALFDX": repr(dx / 2),
         "LX": repr(v["lx"]), "LY": repr(v["ly"]), "LZ": repr(v["lz"]),
         "NX": str(nx), "NY": str(ny), "NZ": str(nz), "HORIZON": repr(horizon),
-        "SEARCH": repr(0.9 * dx), "CONTACT": repr(0.6 * dx),
+        "SEARCH": repr(max(0.9, 1.5 * contact_radius) * dx), "CONTACT": repr(contact_radius * dx),
         "PEN": repr(p), "SPEED": repr(speed), "X0": repr(x0), "FINAL": repr(travel / speed),
         "KPEN": "%.3e" % (10 * 29.8e9 / dx ** 2), "OUTFREQ": str(v["outfreq"]),
     }
@@ -129,6 +132,9 @@ def main():
                         "multipliers recomputed); pals-keep: PALS as Peridigm's (multipliers kept after damage)")
     a.add_argument("--compressive-stretch", type=float, default=None,
                    help="tension-compression: the critical compressive stretch (default 0.01)")
+    a.add_argument("--contact-radius", type=float, default=0.6,
+                   help="the fragments' Short Range Force contact radius / dx (default 0.6): how close two points "
+                        "whose bond broke come before they repel, so how much load crushed rock carries")
     a.add_argument("--check", nargs=2, type=float, metavar=("LOW_KN", "HIGH_KN"),
                    help="exit 1 unless, at every penetration, every force sample is finite, the mean normal force "
                         "is within [LOW, HIGH] kN, the rolling/normal ratio within [0.02, 0.5] and the side "
@@ -152,11 +158,9 @@ def main():
         run = os.path.join(out, "p%g" % pen)
         os.makedirs(run, exist_ok=True)
         text, x0, travel = deck(args.variant, pen, args.speed, args.damage, args.stretch_scaling, args.compressive_stretch,
-                                args.material)
+                                args.material, args.contact_radius)
         open(os.path.join(run, "lcm.yaml"), "w").write(text)
-        cmd = [os.path.abspath(args.kerf), "lcm.yaml", "--quiet"]
-        if args.np > 1:
-            cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-n", str(args.np)] + cmd
+        cmd = kerf_command(args.kerf, "lcm.yaml", args.np, "--quiet")
         start = time.time()
         r = subprocess.run(cmd, cwd=run, capture_output=True, text=True)
         wall = time.time() - start

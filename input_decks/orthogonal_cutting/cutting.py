@@ -28,7 +28,7 @@ import argparse, csv, math, os, re, subprocess, sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-from scene_tools import ncdump_vars, run_kerf, run_summary, yaml_value  # noqa: E402
+from scene_tools import kerf_command, ncdump_vars, run_kerf, run_summary, yaml_value  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -89,7 +89,7 @@ FRACTURE_ENERGY = (1.0 - NU ** 2) * FRACTURE_TOUGHNESS ** 2 / E  # 2.35e4 J/m^2
 FRICTION = 0.35
 
 # ---- the scene, in units of the uncut chip thickness h ---------------------------------------------
-VARIANTS = {"coarse": 4, "fine": 8}  # points per h: dx = h / N
+VARIANTS = {"coarse": 4, "fine": 8, "xfine": 16}  # points per h: dx = h / N
 HORIZON_FACTOR = 2.015   # horizon / dx (what the Taylor bar found best)
 LAYERS = 3               # points through the slab thickness (z); plane strain: u_z = 0 everywhere
 WORK_HEIGHT = 4.0        # workpiece height / h (3 h of material below the cut)
@@ -382,7 +382,10 @@ def read_last_record(path):
 # ---- post-processing -------------------------------------------------------------------------------
 def read_forces(path):
     rows = list(csv.DictReader(open(path)))
-    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+    F = {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+    if "cutting" not in F:  # a CSV from before the wedge's named components (normal, rolling, side):
+        F["cutting"], F["thrust"] = F["Fx"], F["Fy"]  # what they are for this set-up
+    return F
 
 
 def pct(value, ref):
@@ -433,6 +436,10 @@ def postprocess(out, results, tag, s, run_info=None):
                                   travel[np.argmax(fc)] * 1e3, ff.max(), travel[np.argmax(ff)] * 1e3, np.abs(fz).max()))
     print("  (+- is the standard deviation of the samples over the steady part; measured at %.3g m/s, run at %g m/s)"
           % (REAL_SPEED, s["speed"]))
+    wavelength = dominant_wavelength(travel[steady], fc[steady])
+    print("  Fc fluctuation over the steady part: std/mean %.2f, dominant wavelength %.3g mm of travel (%.2g h; a "
+          "segmented chip's force oscillates with the segment pitch, about h)"
+          % (fc_std / fc_mean if fc_mean else float("nan"), wavelength * 1e3, wavelength / s["h"]))
     print("  wrote %s" % csv_path)
     result = dict(fc=fc_mean, ff=ff_mean, fc_std=fc_std, ff_std=ff_std, fc_ref=fc_ref, ff_ref=ff_ref,
                   finite=bool(np.all(np.isfinite(fc)) and np.all(np.isfinite(ff))),
@@ -444,6 +451,18 @@ def postprocess(out, results, tag, s, run_info=None):
     result.update(chip)
     plot(results, tag, s, travel, fc, ff, steady, result, chip)
     return result
+
+
+def dominant_wavelength(travel, force):
+    """The travel period of the largest Fourier component of a force history (equally spaced samples,
+    mean removed, Hann window); nan with fewer than 8 samples."""
+    if len(force) < 8:
+        return float("nan")
+    y = (force - force.mean()) * np.hanning(len(force))
+    power = np.abs(np.fft.rfft(y)) ** 2
+    freqs = np.fft.rfftfreq(len(force), d=float(np.median(np.diff(travel))))
+    k = 1 + int(np.argmax(power[1:]))
+    return 1.0 / freqs[k]
 
 
 def chip_summary(out, s):
@@ -478,8 +497,13 @@ def chip_summary(out, s):
         print("  chip points failed: %d of %d; with over half their bonds broken: %d" % ((failed & chip).sum(), chip.sum(),
                                                                                     (detached & chip).sum()))
     if chip.any():
-        print("  chip: equivalent plastic strain median %.2f, max %.2f; temperature median %.0f K, max %.0f K"
-              % (np.median(eqps[chip]), eqps[chip].max(), np.nanmedian(T[chip]), np.nanmax(T[chip])))
+        # Localization: in a segmented chip the strain sits in shear bands between nearly undeformed
+        # segments, so its upper decile is many times its median; a continuous chip is sheared evenly.
+        print("  chip: equivalent plastic strain median %.2f, 90th percentile %.2f (%.1f x the median), max %.2f; "
+              "temperature median %.0f K, max %.0f K"
+              % (np.median(eqps[chip]), np.percentile(eqps[chip], 90),
+                 np.percentile(eqps[chip], 90) / max(np.median(eqps[chip]), 1e-12), eqps[chip].max(),
+                 np.nanmedian(T[chip]), np.nanmax(T[chip])))
     return dict(t_last=t, Y=Y, X=X, eqps=eqps, T=T, failed=failed, detached=detached, n_chip=int(chip.sum()),
                 n_failed=int(failed.sum()), n_detached=int(detached.sum()),
                 n_outside=int(outside.sum()), n_fast=int(fast.sum()), max_speed=float(speed.max()))
@@ -615,7 +639,7 @@ def scene(a):
 
 def main():
     a = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    a.add_argument("--variant", default="coarse", choices=list(VARIANTS), help="coarse: dx = h/4, fine: dx = h/8")
+    a.add_argument("--variant", default="coarse", choices=list(VARIANTS), help="coarse: dx = h/4, fine: dx = h/8, xfine: dx = h/16")
     a.add_argument("--h", type=float, default=0.10, help="uncut chip thickness (mm; measured: 0.04, 0.10, 0.20)")
     a.add_argument("--speed", type=float, default=DEFAULTS["speed"], help="cutting speed (m/s; the experiment's is 1.17)")
     a.add_argument("--rake", type=float, default=DEFAULTS["rake"], help="rake angle (degrees)")
@@ -638,6 +662,7 @@ def main():
     a.add_argument("--check", type=float, metavar="FC_TOL",
                    help="with --run or --plot-only: exit 1 unless the steady cutting force is within this fraction of "
                         "the measurement, the force history is finite and the whole cut ran (the regression test)")
+    a.add_argument("--np", type=int, default=1, help="MPI ranks (the forces agree with a serial run to round-off)")
     a.add_argument("--kerf", default=os.path.join(HERE, "..", "..", "build", "kerf"))
     a.add_argument("--out", default=None, help="run folder (default results/<tag>)")
     args = a.parse_args()
@@ -674,7 +699,7 @@ def main():
     if not args.run:
         return
 
-    cmd = [os.path.abspath(args.kerf), "cutting.yaml"]
+    cmd = kerf_command(args.kerf, "cutting.yaml", args.np)
     returncode, wall, logtext = run_kerf(cmd, out)
     if returncode != 0:
         print("kerf failed (exit %d) after %.1f s; the end of %s/kerf.log:\n%s" % (returncode, wall, out,

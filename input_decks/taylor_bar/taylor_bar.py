@@ -23,7 +23,7 @@ import argparse, csv, math, os, re, subprocess, sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-from scene_tools import ncdump_vars, run_kerf, run_summary, yaml_value  # noqa: E402
+from scene_tools import kerf_command, ncdump_vars, run_kerf, run_summary, yaml_value  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -437,9 +437,7 @@ def main():
     if not args.run:
         return
 
-    cmd = [os.path.abspath(args.kerf), "taylor_bar.yaml"]
-    if args.np > 1:
-        cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-n", str(args.np)] + cmd
+    cmd = kerf_command(args.kerf, "taylor_bar.yaml", args.np)
     returncode, wall, logtext = run_kerf(cmd, out)
     if returncode != 0:
         sys.exit("kerf failed (exit %d); the end of %s/kerf.log:\n%s" % (returncode, out, logtext[-3000:]))
