@@ -72,16 +72,26 @@ def zero_energy(runner, cfg):
     return {"rc": rc, "text": text.strip(), "wall_s": wall}
 
 
+# The cutting runs the bench makes (label: the variant, then the workpiece where it is not
+# Ti6Al4V) and their extra options: the coarse one is the test suite's; the full suite adds the
+# fine one (dx = h/8) and the extra-fine one (dx = h/16, a 6 h cut on the parallel ranks, about
+# 21 min on 2 cores), where the Ti6Al4V chip segments, and the steel's continuous chip beside it.
+CUTTING_VARIANTS = {"coarse": [], "fine": [], "xfine": ["--cut-length", "6"],
+                    "xfine aisi4340": ["--cut-length", "6", "--material", "aisi4340"]}
+
+
 def cutting(runner, cfg):
-    """The cutting scene's forces at h = 0.10 mm: the coarse variant (the test suite's), and with the
-    full suite the fine one as well (dx = h/8), so the table shows the spacing's effect."""
+    """The cutting scene's forces and chip form at h = 0.10 mm at each spacing (the quick suite:
+    the coarse one only), so the table shows the spacing's effect."""
     if not os.path.exists(CUTTING):
         return None
     runs = []
-    for v in ("coarse",) if cfg.quick else ("coarse", "fine"):
-        out = os.path.join(runner.tmp, "j_cutting_" + v)
-        rc, text, wall = _run([_python(), CUTTING, "--variant", v, "--h", "0.10", "--run", "--kerf", cfg.kerf,
-                               "--out", out], runner.tmp, cfg.timeout)
+    for v in ("coarse",) if cfg.quick else tuple(CUTTING_VARIANTS):
+        variant = v.split()[0]
+        out = os.path.join(runner.tmp, "j_cutting_" + v.replace(" ", "_"))
+        extra = CUTTING_VARIANTS[v] + (["--np", str(cfg.np)] if variant == "xfine" else [])
+        rc, text, wall = _run([_python(), CUTTING, "--variant", variant, "--h", "0.10", "--run", "--kerf", cfg.kerf,
+                               "--out", out] + extra, runner.tmp, cfg.timeout)
         runs.append({"variant": v, "rc": rc, "text": text.strip(), "wall_s": wall})
     return runs
 

@@ -1,20 +1,20 @@
 #!/usr/bin/python3
-"""Orthogonal cutting of Ti6Al4V, dry (Klippel et al. 2024; ../../../shared/REFERENCE.md): a rigid
-wedge tool moves along -x through a plane-strain slab at an uncut chip thickness h. One command
-writes the point cloud and the deck, runs kerf and reduces the tool's reaction history to the
-cutting force Fc and the thrust force Ff per unit width of cut.
+"""Orthogonal cutting of Ti6Al4V, dry (Klippel et al. 2024; ../../../shared/REFERENCE.md), or of
+AISI 4340 steel: a rigid wedge tool moves along -x through a plane-strain slab at an uncut chip
+thickness h. One command writes the point cloud and the deck, runs kerf and reduces the tool's
+reaction history to the cutting force Fc and the thrust force Ff per unit width of cut.
 
-  /usr/bin/python3 cutting.py --variant coarse|fine --h 0.10 --run [--speed 20] [--rake 0]
-                              [--clearance 7] [--edge-radius 0.035] [--friction 0.35]
-                              [--cut-length 8] [--damage johnson-cook|none] [--critical-damage 1]
-                              [--contact] [--plot-only] [--check FC_TOL] [--kerf ../../build/kerf]
-                              [--out DIR]
+  /usr/bin/python3 cutting.py --variant coarse|fine|xfine --h 0.10 --run [--material ti6al4v|aisi4340]
+                              [--speed 20] [--rake 0] [--clearance 7] [--edge-radius 0.035]
+                              [--friction 0.35] [--cut-length 8] [--damage johnson-cook|none]
+                              [--critical-damage 1] [--fracture-energy G_F] [--contact] [--plot-only]
+                              [--check FC_TOL] [--np 1] [--kerf ../../build/kerf] [--out DIR]
 
   (no --run)     write DIR/cutting.yaml, DIR/cutting.txt (points), DIR/cutting_fixed.txt (node set)
   --run          write them, run kerf in DIR, post-process
   --plot-only    post-process DIR/cutting_Tool.csv and DIR/cutting.e again
 
-DIR is results/<tag>; tag = <variant>_h<h in mm> with _v<speed>, _rake<deg>, ..., _dc<D>, _contact
+DIR is results/<tag>; tag = <variant>_h<h in mm> with _<material>, _v<speed>, _rake<deg>, ..., _dc<D>, _contact
 appended for options that are not the defaults (README.md). Post-processing writes
 results/<tag>.csv (the force history per unit width), results/<tag>_forces.png (Fc, Ff against
 tool travel, measurement as lines) and results/<tag>_chip.png (the deformed points of the last record, x-y view, coloured by equivalent
@@ -48,45 +48,63 @@ def measured(h_mm):
     return 51.0 + 1461.0 * h_mm, 88.0 + 465.0 * h_mm
 
 
-# ---- the material: Ti6Al4V, Johnson-Cook (Klippel 2026, REFERENCE.md) ----------------------------
-# Assumptions (not in the reference): E 113.8 GPa, nu 0.342, rho 4430 kg/m^3, Cp 526 J/(kg K),
-# Taylor-Quinney 0.9, reference strain rate 1/s. Temperatures in K.
-E, NU, RHO = 113.8e9, 0.342, 4430.0
-MATERIAL = {
-    "Material Model": "Johnson Cook Correspondence",
-    "Density": RHO,
-    "Young's Modulus": E,
-    "Poisson's Ratio": NU,
-    "Yield Stress": 852.1e6,              # A
-    "Hardening Constant": 338.9e6,        # B
-    "Hardening Exponent": 0.148,          # n
-    "Strain Rate Constant": 0.02754,      # C
-    "Reference Strain Rate": 1.0,         # epsdot0 (1/s), assumed
-    "Thermal Softening Exponent": 0.5961,  # m
-    "Reference Temperature": 300.0,       # T0 (K); also the initial temperature (Kerf's default)
-    "Melting Temperature": 1836.0,        # Tm (K)
-    "Specific Heat": 526.0,               # Cp (J/(kg K)), assumed
-    "Taylor Quinney Coefficient": 0.9,    # assumed
-    # "Stabilization Type" left out: Kerf's default (Automatic = Wu Ren)
+# ---- the workpiece materials (REFERENCE.md), Johnson-Cook flow and failure ----------------------------
+# Ti6Al4V (Klippel 2026), the measured case. Assumptions (not in the reference): E 113.8 GPa,
+# nu 0.342, rho 4430 kg/m^3, Cp 526 J/(kg K), Taylor-Quinney 0.9, reference strain rate 1/s.
+# AISI 4340 steel (REFERENCE.md's flow stress and D1..D5), no measurement here: the chip form
+# only. Assumptions: E 205 GPa, nu 0.29, rho 7850 kg/m^3, Cp 475 J/(kg K), Taylor-Quinney 0.9,
+# T0 300 K, friction as Ti6Al4V's. Temperatures in K.
+# Fracture energy of the damage evolution (Kerf's `Fracture Energy`; docs/correspondence.md): in
+# neither reference, so taken from the plane-strain fracture toughness, G_f = (1 - nu^2) K_IC^2 / E:
+# K_IC = 55 MPa m^0.5 for Ti6Al4V, the low end of the 55-75 MPa m^0.5 recalled for the annealed
+# alloy (README.md, "Fracture energy", has the forces over that range), and 60 MPa m^0.5 for
+# AISI 4340, a value recalled for the quenched and tempered steel (not checked).
+WORKPIECES = {
+    "ti6al4v": dict(
+        name="Ti6Al4V", E=113.8e9, nu=0.342, rho=4430.0, toughness=55.0e6, friction=0.35,
+        flow={"Yield Stress": 852.1e6,              # A
+              "Hardening Constant": 338.9e6,        # B
+              "Hardening Exponent": 0.148,          # n
+              "Strain Rate Constant": 0.02754,      # C
+              "Reference Strain Rate": 1.0,         # epsdot0 (1/s), assumed
+              "Thermal Softening Exponent": 0.5961,  # m
+              "Reference Temperature": 300.0,       # T0 (K); also the initial temperature (Kerf's default)
+              "Melting Temperature": 1836.0,        # Tm (K)
+              "Specific Heat": 526.0,               # Cp (J/(kg K)), assumed
+              "Taylor Quinney Coefficient": 0.9},   # assumed
+        failure=(-0.09, 0.25, -0.5, 0.014, 3.87)),  # D1..D5
+    "aisi4340": dict(
+        name="AISI4340", E=205.0e9, nu=0.29, rho=7850.0, toughness=60.0e6, friction=0.35,
+        flow={"Yield Stress": 792.0e6, "Hardening Constant": 510.0e6, "Hardening Exponent": 0.26,
+              "Strain Rate Constant": 0.014, "Reference Strain Rate": 1.0, "Thermal Softening Exponent": 1.03,
+              "Reference Temperature": 300.0, "Melting Temperature": 1793.0, "Specific Heat": 475.0,
+              "Taylor Quinney Coefficient": 0.9},
+        failure=(0.05, 3.44, -2.12, 0.002, 0.61)),
 }
-DAMAGE = {  # Johnson-Cook failure strain, D1..D5 of REFERENCE.md
-    "Damage Model": "Johnson Cook",
-    "D1": -0.09,
-    "D2": 0.25,
-    "D3": -0.5,
-    "D4": 0.014,
-    "D5": 3.87,
-    "Reference Strain Rate": 1.0,
-    "Reference Temperature": 300.0,
-    "Melting Temperature": 1836.0,
-}
-# Fracture energy of the damage evolution (Kerf's `Fracture Energy`; docs/correspondence.md): not
-# in the reference, so taken from the plane-strain fracture toughness, G_f = (1 - nu^2) K_IC^2 / E,
-# with K_IC = 55 MPa m^0.5, the low end of the 55-75 MPa m^0.5 recalled for annealed Ti6Al4V
-# (an assumption; README.md, "Fracture energy", has the forces over that range).
-FRACTURE_TOUGHNESS = 55.0e6  # Pa m^0.5
-FRACTURE_ENERGY = (1.0 - NU ** 2) * FRACTURE_TOUGHNESS ** 2 / E  # 2.35e4 J/m^2
-FRICTION = 0.35
+DEFAULT_WORKPIECE = "ti6al4v"
+
+
+def material_block(w):
+    """The deck's material parameters of workpiece w ("Stabilization Type" left out: Kerf's default,
+    Automatic = Wu Ren)."""
+    return dict([("Material Model", "Johnson Cook Correspondence"), ("Density", w["rho"]), ("Young's Modulus", w["E"]),
+                 ("Poisson's Ratio", w["nu"])] + list(w["flow"].items()))
+
+
+def damage_block(w):
+    """The Johnson-Cook failure strain of workpiece w, its D1..D5 at the flow stress' reference rate
+    and temperatures."""
+    d = {"Damage Model": "Johnson Cook"}
+    d.update(("D%d" % (k + 1), v) for k, v in enumerate(w["failure"]))
+    d.update({"Reference Strain Rate": w["flow"]["Reference Strain Rate"],
+              "Reference Temperature": w["flow"]["Reference Temperature"],
+              "Melting Temperature": w["flow"]["Melting Temperature"]})
+    return d
+
+
+def fracture_energy(w):
+    return (1.0 - w["nu"] ** 2) * w["toughness"] ** 2 / w["E"]  # Ti6Al4V: 2.35e4 J/m^2, AISI 4340: 1.61e4
+
 
 # ---- the scene, in units of the uncut chip thickness h ---------------------------------------------
 VARIANTS = {"coarse": 4, "fine": 8, "xfine": 16}  # points per h: dx = h / N
@@ -104,28 +122,41 @@ RECORDS = 20             # Exodus records (the chip snapshots) over the run
 FORCE_SAMPLES = 500      # rows of the tool CSV over the run (the tool's Output Frequency)
 STEADY_FROM = 0.5        # the steady part: tool travel from this fraction of the cut length on
 
-DEFAULTS = dict(speed=20.0, rake=0.0, clearance=7.0, edge_radius=0.035, friction=FRICTION, cut_length=8.0,
-                damage="johnson-cook", critical_damage=1.0, fracture_energy=round(FRACTURE_ENERGY, -2), contact=False)
+DEFAULTS = dict(speed=20.0, rake=0.0, clearance=7.0, edge_radius=0.035, cut_length=8.0, damage="johnson-cook",
+                critical_damage=1.0, contact=False)  # friction and fracture energy: the workpiece's
 CONTACT_RADIUS = 0.9     # --contact: Short Range Force radius / dx (pairs of failed points touch below it)
 CONTACT_SEARCH = 1.5     # --contact: search radius / dx
 
 
-def bulk_modulus():
-    return E / (3.0 * (1.0 - 2.0 * NU))
+def bulk_modulus(w):
+    return w["E"] / (3.0 * (1.0 - 2.0 * w["nu"]))
+
+
+def workpiece_defaults(a):
+    """The friction and fracture energy a run uses: the options' where given, else the workpiece's."""
+    w = WORKPIECES[a.material]
+    friction = w["friction"] if a.friction is None else a.friction
+    gf = round(fracture_energy(w), -2) if a.fracture_energy is None else a.fracture_energy
+    return w, friction, gf
 
 
 def tag_of(variant, h_mm, a):
+    w, friction, gf = workpiece_defaults(a)
     tag = "%s_h%.2f" % (variant, h_mm)
+    if a.material != DEFAULT_WORKPIECE:
+        tag += "_" + a.material
     for key, fmt in (("speed", "_v%g"), ("rake", "_rake%g"), ("clearance", "_clear%g"), ("edge_radius", "_r%g"),
-                     ("friction", "_mu%g"), ("cut_length", "_cut%g")):
+                     ("cut_length", "_cut%g")):
         if getattr(a, key) != DEFAULTS[key]:
             tag += fmt % getattr(a, key)
+        if key == "edge_radius" and friction != w["friction"]:
+            tag += "_mu%g" % friction
     if a.damage != DEFAULTS["damage"]:
         tag += "_" + a.damage.replace("-", "_")
     if a.critical_damage != DEFAULTS["critical_damage"]:
         tag += "_dc%g" % a.critical_damage
-    if a.damage == "johnson-cook" and a.fracture_energy != DEFAULTS["fracture_energy"]:
-        tag += "_gf%g" % (a.fracture_energy / 1e3)
+    if a.damage == "johnson-cook" and gf != round(fracture_energy(w), -2):
+        tag += "_gf%g" % (gf / 1e3)
     if a.contact:
         tag += "_contact"
     return tag
@@ -205,7 +236,7 @@ def write_node_set(path, ids, what):
 
 
 # ---- the stable time step, as kerf estimates it (solvers/stable_time_step.cpp) -------------------------
-def stable_dt(dx, K, k_penalty, nz):
+def stable_dt(dx, K, rho, k_penalty, nz):
     """Silling-Askari dt = sqrt(2 rho / sum_j V_j c / |xi|), c = 18 K / (pi delta^4), at the point
     with the fullest neighbourhood (a point inside the slab's middle layer: the slab is only nz
     layers thick), combined with the tool penalty, 1/dt^2 = 1/dt_bonds^2 + 1/dt_pen^2,
@@ -225,8 +256,8 @@ def stable_dt(dx, K, k_penalty, nz):
                         s += 1.0 / r
         best = max(best, s)
     c = 18.0 * K / (math.pi * delta ** 4)
-    dt_bonds = math.sqrt(2.0 * RHO / (dx ** 3 * c * best))
-    dt_pen = 2.0 * math.sqrt(RHO / k_penalty)
+    dt_bonds = math.sqrt(2.0 * rho / (dx ** 3 * c * best))
+    dt_pen = 2.0 * math.sqrt(rho / k_penalty)
     return 1.0 / math.sqrt(1.0 / dt_bonds ** 2 + 1.0 / dt_pen ** 2), dt_bonds, dt_pen
 
 
@@ -234,9 +265,10 @@ def stable_dt(dx, K, k_penalty, nz):
 
 
 def deck_text(s):
-    mat = "".join("      %s: %s\n" % (k, yaml_value(v)) for k, v in MATERIAL.items())
+    w = s["workpiece"]
+    mat = "".join("      %s: %s\n" % (k, yaml_value(v)) for k, v in material_block(w).items())
     if s["damage"] == "johnson-cook":
-        d = dict(DAMAGE)
+        d = damage_block(w)
         if s["critical_damage"] != 1.0:
             d["Critical Damage"] = s["critical_damage"]
         if s["fracture_energy"] > 0.0:
@@ -263,23 +295,23 @@ def deck_text(s):
     Interactions:
       Self Contact:
         Contact Model: "Fragments"
-""".format(search=CONTACT_SEARCH * s["dx"], radius=CONTACT_RADIUS * s["dx"], k=bulk_modulus(), mu=s["friction"])
+""".format(search=CONTACT_SEARCH * s["dx"], radius=CONTACT_RADIUS * s["dx"], k=bulk_modulus(w), mu=s["friction"])
     return """\
-# Orthogonal cutting of Ti6Al4V (generated by cutting.py {argv}).
+# Orthogonal cutting of {name} (generated by cutting.py {argv}).
 # Plane-strain slab {lx:.4g} x {ly:.4g} x {lz:.4g} mm (x cutting direction, y up, z thickness), dx = {dx_um:.4g} um;
 # a rigid wedge (rake {rake:g} deg, clearance {clear:g} deg, edge radius {r_um:g} um, friction {mu:g}) moves along -x
 # at {speed:g} m/s with its lowest point h = {h_mm:g} mm below the top surface, over a cut of {cut_mm:.4g} mm.
-# Measured (Klippel et al. 2024, 70 m/min): Fc = {fc:g} N/mm, Ff = {ff:g} N/mm.
+# {measured}
 Peridigm:
   Discretization:
     Type: "Text File"
     Input Mesh File: "cutting.txt"
   Materials:
-    Ti6Al4V:
+    {name}:
 {mat}{dmg}  Blocks:
     Workpiece:
       Block Names: "block_1"
-      Material: "Ti6Al4V"
+      Material: "{name}"
 {dmg_line}      Horizon: {horizon}
 {contact}  Rigid Bodies:
     Tool:
@@ -336,7 +368,9 @@ Peridigm:
 {dmg_out}      Global_Kinetic_Energy: true
 """.format(argv=" ".join(sys.argv[1:]), lx=s["lx"] * 1e3, ly=s["ly"] * 1e3, lz=s["lz"] * 1e3, dx_um=s["dx"] * 1e6,
            rake=s["rake"], clear=s["clearance"], r_um=s["edge_radius"] * 1e6, radius=s["edge_radius"], mu=s["friction"],
-           speed=s["speed"], h_mm=s["h"] * 1e3, cut_mm=s["cut"] * 1e3, fc=s["measured"][0], ff=s["measured"][1],
+           speed=s["speed"], h_mm=s["h"] * 1e3, cut_mm=s["cut"] * 1e3, name=w["name"],
+           measured=("Measured (Klippel et al. 2024, 70 m/min): Fc = %g N/mm, Ff = %g N/mm." % s["measured"]
+                     if s["measured"] else "No measurement for this workpiece here."),
            mat=mat, dmg=dmg, dmg_line=dmg_line, dmg_out=dmg_out, contact=contact, horizon=repr(HORIZON_FACTOR * s["dx"]),
            height=s["tool_height"], length=s["tool_length"], x0=s["x0"], y0=s["y0"], kpen="%.6e" % s["kpen"],
            tend=s["tend"], safety=SAFETY, freq=s["freq"], ffreq=s["ffreq"])
@@ -408,7 +442,7 @@ def postprocess(out, results, tag, s, run_info=None):
                  % (travel.max() * 1e3, s["cut"] * 1e3))
     fc_mean, ff_mean = fc[steady].mean(), ff[steady].mean()
     fc_std, ff_std = fc[steady].std(), ff[steady].std()
-    fc_ref, ff_ref = s["measured"]
+    fc_ref, ff_ref = s["measured"] or (float("nan"), float("nan"))  # nan: no measurement for this workpiece
     csv_path = os.path.join(results, tag + ".csv")
     with open(csv_path, "w", newline="") as f:
         w = csv.writer(f)
@@ -416,8 +450,8 @@ def postprocess(out, results, tag, s, run_info=None):
         for k in range(len(travel)):
             w.writerow(["%.6e" % F["time"][k], "%.6f" % (travel[k] * 1e3), "%.4f" % fc[k], "%.4f" % ff[k],
                         "%.4g" % fz[k], int(steady[k])])
-    print("Orthogonal cutting, %s: h = %.3g mm, dx = %.4g um, width %.4g mm, %g m/s, rake %g, clearance %g, "
-          "edge radius %g um, friction %g" % (tag, s["h"] * 1e3, s["dx"] * 1e6, width_mm, s["speed"], s["rake"],
+    print("Orthogonal cutting of %s, %s: h = %.3g mm, dx = %.4g um, width %.4g mm, %g m/s, rake %g, clearance %g, "
+          "edge radius %g um, friction %g" % (s["workpiece"]["name"], tag, s["h"] * 1e3, s["dx"] * 1e6, width_mm, s["speed"], s["rake"],
                                               s["clearance"], s["edge_radius"] * 1e6, s["friction"]))
     if run_info:
         print("  run: %s" % run_info)
@@ -428,11 +462,14 @@ def postprocess(out, results, tag, s, run_info=None):
     print("  steady part: tool travel %.3g-%.3g mm (the second half of the cut%s), %d samples"
           % (STEADY_FROM * s["cut"] * 1e3, end * 1e3, "" if whole else
              ", CUT SHORT: the run stopped before the end of the cut", steady.sum()))
+    def against(ref, value):  # the measured value and Kerf's error, or dashes where nothing was measured
+        return "%12.0f %+8.1f%%" % (ref, pct(value, ref)) if np.isfinite(ref) else "%12s %9s" % ("-", "-")
     print("  %-24s %14s %12s %9s" % ("", "Kerf", "measured", "error"))
-    print("  %-24s %7.1f +- %4.1f %12.0f %+8.1f%%" % ("cutting force Fc (N/mm)", fc_mean, fc_std, fc_ref, pct(fc_mean, fc_ref)))
-    print("  %-24s %7.1f +- %4.1f %12.0f %+8.1f%%" % ("thrust force Ff (N/mm)", ff_mean, ff_std, ff_ref, pct(ff_mean, ff_ref)))
-    print("  Ff/Fc %.2f (measured %.2f); peak Fc %.1f N/mm at travel %.3f mm, peak Ff %.1f N/mm at %.3f mm; side force "
-          "|Fz| max %.2g N/mm" % (ff_mean / fc_mean if fc_mean else float("nan"), ff_ref / fc_ref, fc.max(),
+    print("  %-24s %7.1f +- %4.1f %s" % ("cutting force Fc (N/mm)", fc_mean, fc_std, against(fc_ref, fc_mean)))
+    print("  %-24s %7.1f +- %4.1f %s" % ("thrust force Ff (N/mm)", ff_mean, ff_std, against(ff_ref, ff_mean)))
+    print("  Ff/Fc %.2f%s; peak Fc %.1f N/mm at travel %.3f mm, peak Ff %.1f N/mm at %.3f mm; side force "
+          "|Fz| max %.2g N/mm" % (ff_mean / fc_mean if fc_mean else float("nan"),
+                                  " (measured %.2f)" % (ff_ref / fc_ref) if np.isfinite(fc_ref) else "", fc.max(),
                                   travel[np.argmax(fc)] * 1e3, ff.max(), travel[np.argmax(ff)] * 1e3, np.abs(fz).max()))
     print("  (+- is the standard deviation of the samples over the steady part; measured at %.3g m/s, run at %g m/s)"
           % (REAL_SPEED, s["speed"]))
@@ -517,8 +554,8 @@ def plot(results, tag, s, travel, fc, ff, steady, r, chip):
         return
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    title = ("Ti6Al4V orthogonal cutting, %s: h = %.3g mm, dx = %.3g um, %g m/s\nrake %g deg, clearance %g deg, "
-             "edge radius %g um, friction %g" % (tag, s["h"] * 1e3, s["dx"] * 1e6, s["speed"], s["rake"], s["clearance"],
+    title = ("%s orthogonal cutting, %s: h = %.3g mm, dx = %.3g um, %g m/s\nrake %g deg, clearance %g deg, "
+             "edge radius %g um, friction %g" % (s["workpiece"]["name"], tag, s["h"] * 1e3, s["dx"] * 1e6, s["speed"], s["rake"], s["clearance"],
                                                  s["edge_radius"] * 1e6, s["friction"]))
     fig, ax = plt.subplots(figsize=(7.0, 4.6))
     mm = travel * 1e3
@@ -528,6 +565,8 @@ def plot(results, tag, s, travel, fc, ff, steady, r, chip):
     ax.hlines([r["fc"]], x0, x1, colors="C0", lw=2.2, label="Kerf steady mean Fc %.0f N/mm" % r["fc"])
     ax.hlines([r["ff"]], x0, x1, colors="C1", lw=2.2, label="Kerf steady mean Ff %.0f N/mm" % r["ff"])
     for val, c, name in ((r["fc_ref"], "C0", "Fc"), (r["ff_ref"], "C1", "Ff")):
+        if not np.isfinite(val):
+            continue
         ax.axhline(val, color=c, ls="--", lw=1.2, label="measured %s %.0f N/mm (70 m/min)" % (name, val))
         ax.axhspan(val * (1 - REFERENCE_MARGIN), val * (1 + REFERENCE_MARGIN), color=c, alpha=0.08)
     ax.axvspan(x0, x1, color="0.9", zorder=0)
@@ -536,7 +575,8 @@ def plot(results, tag, s, travel, fc, ff, steady, r, chip):
     ax.set_xlim(min(0, mm.min()), max(mm.max(), x1))
     # Single-sample spikes (a loose point driven deep into the tool) would flatten the picture: clip
     # the axis and say so.
-    top = max(1.6 * r["fc_ref"], 1.2 * float(np.percentile(np.concatenate([fc, ff]), 99)))
+    top = max(1.6 * (r["fc_ref"] if np.isfinite(r["fc_ref"]) else r["fc"]),
+              1.2 * float(np.percentile(np.concatenate([fc, ff]), 99)))
     bottom = min(-0.05 * top, 1.2 * float(np.percentile(np.concatenate([fc, ff]), 1)))
     ax.set_ylim(bottom, top)
     peak = max(fc.max(), ff.max())
@@ -599,7 +639,8 @@ def plot(results, tag, s, travel, fc, ff, steady, r, chip):
 def scene(a):
     h = a.h * 1e-3
     dx = h / VARIANTS[a.variant]
-    K = bulk_modulus()
+    w, friction, gf = workpiece_defaults(a)
+    K = bulk_modulus(w)
     nx = int(round((a.cut_length + MARGIN) * h / dx))
     ny = int(round(WORK_HEIGHT * h / dx))
     nz = LAYERS
@@ -620,7 +661,7 @@ def scene(a):
     approach = gap + (low[:, 0].min() - u_min if len(low) else 0.0)
     cut = a.cut_length * h
     kpen = PENALTY_FACTOR * K / dx ** 2
-    dt, dt_bonds, dt_pen = stable_dt(dx, K, kpen, nz)
+    dt, dt_bonds, dt_pen = stable_dt(dx, K, w["rho"], kpen, nz)
     dt *= SAFETY
     # Steps: the cut's, rounded up to a whole number of Exodus records, each a whole number of force
     # samples, so that the last record and the last force sample fall on the last step; the final
@@ -631,10 +672,11 @@ def scene(a):
     nsteps = int(math.ceil((approach + cut) / a.speed / dt / freq)) * freq
     tend = (nsteps + 0.5) * dt
     return dict(h=h, dx=dx, nx=nx, ny=ny, nz=nz, lx=lx, ly=ly, lz=lz, rake=a.rake, clearance=a.clearance,
-                edge_radius=radius, friction=a.friction, speed=a.speed, tool_height=height, tool_length=length, x0=x0,
+                edge_radius=radius, friction=friction, speed=a.speed, tool_height=height, tool_length=length, x0=x0,
                 y0=y0, approach=approach, cut=cut, kpen=kpen, dt=dt, dt_bonds=dt_bonds, dt_pen=dt_pen, tend=tend,
                 nsteps=nsteps, freq=freq, ffreq=ffreq, damage=a.damage,
-                critical_damage=a.critical_damage, fracture_energy=a.fracture_energy, contact=a.contact, measured=measured(a.h), v_min=v_min)
+                critical_damage=a.critical_damage, fracture_energy=gf, contact=a.contact, v_min=v_min, workpiece=w,
+                measured=measured(a.h) if a.material == DEFAULT_WORKPIECE else None)
 
 
 def main():
@@ -645,16 +687,19 @@ def main():
     a.add_argument("--rake", type=float, default=DEFAULTS["rake"], help="rake angle (degrees)")
     a.add_argument("--clearance", type=float, default=DEFAULTS["clearance"], help="clearance angle (degrees)")
     a.add_argument("--edge-radius", type=float, default=DEFAULTS["edge_radius"], help="cutting-edge radius (mm)")
-    a.add_argument("--friction", type=float, default=DEFAULTS["friction"], help="Coulomb friction on the tool")
+    a.add_argument("--material", default=DEFAULT_WORKPIECE, choices=sorted(WORKPIECES),
+                   help="the workpiece: ti6al4v (the measured case) or aisi4340 (steel; no measurement here)")
+    a.add_argument("--friction", type=float, default=None, help="Coulomb friction on the tool (default: the "
+                   "workpiece's, 0.35)")
     a.add_argument("--cut-length", type=float, default=DEFAULTS["cut_length"], help="tool travel in the workpiece / h")
     a.add_argument("--damage", default=DEFAULTS["damage"], choices=["johnson-cook", "none"],
                    help="Johnson-Cook ductile damage (failed points are released) or none")
     a.add_argument("--critical-damage", type=float, default=DEFAULTS["critical_damage"],
                    help="Johnson-Cook damage at which a point fails (Kerf's Critical Damage, default 1)")
-    a.add_argument("--fracture-energy", type=float, default=DEFAULTS["fracture_energy"],
-                   help="G_f (J/m^2) of the Johnson-Cook damage evolution (Kerf's Fracture Energy; default %g, from "
-                        "K_IC = 55 MPa m^0.5; 0: none, the point fails when the Johnson-Cook sum reaches the Critical "
-                        "Damage)" % DEFAULTS["fracture_energy"])
+    a.add_argument("--fracture-energy", type=float, default=None,
+                   help="G_f (J/m^2) of the Johnson-Cook damage evolution (Kerf's Fracture Energy; default the "
+                        "workpiece's, from its K_IC: 23500 for Ti6Al4V, 16100 for AISI 4340; 0: none, the point fails "
+                        "when the Johnson-Cook sum reaches the Critical Damage)")
     a.add_argument("--contact", action="store_true",
                    help="add Short Range Force contact (Broken Bonds: Touch) so that failed points still repel")
     a.add_argument("--run", action="store_true", help="run kerf and post-process")
@@ -723,6 +768,8 @@ def check(r, fc_tol):
     """The regression test's verdict: the steady cutting force within fc_tol of the measurement, a
     finite force history, the whole cut run (no blow-up), and the tool CSV's cutting and thrust
     columns equal to Fx and Fy (the wedge's named components for this set-up)."""
+    if not np.isfinite(r["fc_ref"]):
+        sys.exit("cutting.py: --check needs a measurement, and there is none for this workpiece")
     err = abs(r["fc"] - r["fc_ref"]) / r["fc_ref"]
     ok = r["finite"] and r["complete"] and r["named"] and err <= fc_tol
     print("check: cutting force error %.1f%% (limit %.1f%%), %s, %s, %s: %s" % (
