@@ -234,6 +234,14 @@ add_test(NAME regression.orthogonal_cutting.coarse
          COMMAND bash -c "py=python3; [ -x /usr/bin/python3 ] && py=/usr/bin/python3; \"$py\" '${CMAKE_SOURCE_DIR}/input_decks/orthogonal_cutting/cutting.py' --variant coarse --h 0.10 --run --check 0.2 --kerf '$<TARGET_FILE:kerf>' --out '${CMAKE_CURRENT_BINARY_DIR}/runs/orthogonal_cutting/coarse'")
 set_tests_properties(regression.orthogonal_cutting.coarse PROPERTIES LABELS "regression;correspondence" TIMEOUT 900)
 
+# The steel workpiece (AISI 4340, REFERENCE.md's Johnson-Cook constants), coarse: no measured force,
+# so the check is the chip's form: continuous (the chip's plastic-strain 90th percentile under 3x
+# its median; 1.6 here, 1.7 at dx = h/16 where the Ti6Al4V chip segments at 7.7), the whole cut
+# run and a finite force history.
+add_test(NAME regression.orthogonal_cutting.coarse_steel
+         COMMAND bash -c "py=python3; [ -x /usr/bin/python3 ] && py=/usr/bin/python3; \"$py\" '${CMAKE_SOURCE_DIR}/input_decks/orthogonal_cutting/cutting.py' --variant coarse --h 0.10 --material aisi4340 --run --check-chip continuous --kerf '$<TARGET_FILE:kerf>' --out '${CMAKE_CURRENT_BINARY_DIR}/runs/orthogonal_cutting/coarse_steel'")
+set_tests_properties(regression.orthogonal_cutting.coarse_steel PROPERTIES LABELS "regression;correspondence" TIMEOUT 900)
+
 # LCM disc cutter (issue 5), the suite-sized variant: narrow-coarse (dx = 10 mm, 1,440 points,
 # about 50 s on 2 ranks) at p = 6 mm with the paper's critical stretch. The sweep command runs end
 # to end; every force sample is finite, the rolling/normal ratio is of the CSM's order, the side

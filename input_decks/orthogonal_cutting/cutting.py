@@ -483,7 +483,7 @@ def postprocess(out, results, tag, s, run_info=None):
                   # The wedge's named columns for this set-up (cutting along -x, rake face up +y).
                   named=bool(np.allclose(F["cutting"], F["Fx"], rtol=1e-12, atol=0) and
                              np.allclose(F["thrust"], F["Fy"], rtol=1e-12, atol=0)),
-                  complete=bool(whole))
+                  complete=bool(whole), fc_period=wavelength)
     chip = chip_summary(out, s)
     result.update(chip)
     plot(results, tag, s, travel, fc, ff, steady, result, chip)
@@ -533,15 +533,17 @@ def chip_summary(out, s):
     if chip.any():
         print("  chip points failed: %d of %d; with over half their bonds broken: %d" % ((failed & chip).sum(), chip.sum(),
                                                                                     (detached & chip).sum()))
+    localization = float("nan")
     if chip.any():
         # Localization: in a segmented chip the strain sits in shear bands between nearly undeformed
         # segments, so its upper decile is many times its median; a continuous chip is sheared evenly.
+        localization = np.percentile(eqps[chip], 90) / max(np.median(eqps[chip]), 1e-12)
         print("  chip: equivalent plastic strain median %.2f, 90th percentile %.2f (%.1f x the median), max %.2f; "
               "temperature median %.0f K, max %.0f K"
-              % (np.median(eqps[chip]), np.percentile(eqps[chip], 90),
-                 np.percentile(eqps[chip], 90) / max(np.median(eqps[chip]), 1e-12), eqps[chip].max(),
+              % (np.median(eqps[chip]), np.percentile(eqps[chip], 90), localization, eqps[chip].max(),
                  np.nanmedian(T[chip]), np.nanmax(T[chip])))
     return dict(t_last=t, Y=Y, X=X, eqps=eqps, T=T, failed=failed, detached=detached, n_chip=int(chip.sum()),
+                localization=float(localization),
                 n_failed=int(failed.sum()), n_detached=int(detached.sum()),
                 n_outside=int(outside.sum()), n_fast=int(fast.sum()), max_speed=float(speed.max()))
 
@@ -707,6 +709,9 @@ def main():
     a.add_argument("--check", type=float, metavar="FC_TOL",
                    help="with --run or --plot-only: exit 1 unless the steady cutting force is within this fraction of "
                         "the measurement, the force history is finite and the whole cut ran (the regression test)")
+    a.add_argument("--check-chip", choices=["continuous", "segmented"],
+                   help="with --run or --plot-only: exit 1 unless the chip has this form (README.md, \"Chip form\"), "
+                        "the force history is finite and the whole cut ran")
     a.add_argument("--np", type=int, default=1, help="MPI ranks (the forces agree with a serial run to round-off)")
     a.add_argument("--kerf", default=os.path.join(HERE, "..", "..", "build", "kerf"))
     a.add_argument("--out", default=None, help="run folder (default results/<tag>)")
@@ -721,8 +726,8 @@ def main():
     os.makedirs(out, exist_ok=True)
     if args.plot_only:
         r = postprocess(out, results, tag, s)
-        if args.check is not None:
-            check(r, args.check)
+        if args.check is not None or args.check_chip is not None:
+            check(r, args.check, args.check_chip, s["h"])
         return
 
     pts = lattice(s["dx"], s["nx"], s["ny"], s["nz"])
@@ -760,22 +765,48 @@ def main():
     if warnings:  # kerf warns at the first occurrence and at each doubling: the last says most
         info += "\n  kerf: %d warning(s), the last: %s" % (len(warnings), warnings[-1])
     r = postprocess(out, results, tag, s, info)
-    if args.check is not None:
-        check(r, args.check)
+    if args.check is not None or args.check_chip is not None:
+        check(r, args.check, args.check_chip, s["h"])
 
 
-def check(r, fc_tol):
-    """The regression test's verdict: the steady cutting force within fc_tol of the measurement, a
-    finite force history, the whole cut run (no blow-up), and the tool CSV's cutting and thrust
-    columns equal to Fx and Fy (the wedge's named components for this set-up)."""
-    if not np.isfinite(r["fc_ref"]):
-        sys.exit("cutting.py: --check needs a measurement, and there is none for this workpiece")
-    err = abs(r["fc"] - r["fc_ref"]) / r["fc_ref"]
-    ok = r["finite"] and r["complete"] and r["named"] and err <= fc_tol
-    print("check: cutting force error %.1f%% (limit %.1f%%), %s, %s, %s: %s" % (
-        100 * err, 100 * fc_tol, "finite" if r["finite"] else "NOT FINITE",
-        "whole cut" if r["complete"] else "CUT SHORT",
-        "cutting = Fx, thrust = Fy" if r["named"] else "NAMED COLUMNS WRONG", "ok" if ok else "FAILED"))
+# --check-chip: a continuous chip is sheared evenly, a segmented one concentrates its strain into
+# bands between segments and its force oscillates once per segment (README.md, "Chip form"; the
+# measured ratios are 1.4-2.6 for the continuous chips, 7.7 for the segmented one).
+CONTINUOUS_MAX_LOCALIZATION = 3.0
+SEGMENTED_MIN_LOCALIZATION = 4.0
+SEGMENT_PERIOD_RANGE = (0.5, 1.5)  # the Fc fluctuation's dominant period / h
+
+
+def chip_form_ok(r, form, h):
+    """Whether the run's chip has the form asked for, and the figures that say so."""
+    loc, period = r.get("localization", float("nan")), r["fc_period"] / h
+    if form == "continuous":
+        return loc < CONTINUOUS_MAX_LOCALIZATION, "chip strain localization %.1f (continuous below %.1f)" % (
+            loc, CONTINUOUS_MAX_LOCALIZATION)
+    ok = loc > SEGMENTED_MIN_LOCALIZATION and SEGMENT_PERIOD_RANGE[0] <= period <= SEGMENT_PERIOD_RANGE[1]
+    return ok, "chip strain localization %.1f (segmented above %.1f), Fc period %.2f h (segmented in %g-%g h)" % (
+        loc, SEGMENTED_MIN_LOCALIZATION, period, SEGMENT_PERIOD_RANGE[0], SEGMENT_PERIOD_RANGE[1])
+
+
+def check(r, fc_tol, chip_form, h):
+    """The regression test's verdict: a finite force history, the whole cut run (no blow-up), the
+    tool CSV's cutting and thrust columns equal to Fx and Fy (the wedge's named components for this
+    set-up), and as asked the steady cutting force within fc_tol of the measurement and the chip's
+    form."""
+    ok = r["finite"] and r["complete"] and r["named"]
+    parts = ["finite" if r["finite"] else "NOT FINITE", "whole cut" if r["complete"] else "CUT SHORT",
+             "cutting = Fx, thrust = Fy" if r["named"] else "NAMED COLUMNS WRONG"]
+    if fc_tol is not None:
+        if not np.isfinite(r["fc_ref"]):
+            sys.exit("cutting.py: --check needs a measurement, and there is none for this workpiece")
+        err = abs(r["fc"] - r["fc_ref"]) / r["fc_ref"]
+        ok = ok and err <= fc_tol
+        parts.insert(0, "cutting force error %.1f%% (limit %.1f%%)" % (100 * err, 100 * fc_tol))
+    if chip_form is not None:
+        form_ok, text = chip_form_ok(r, chip_form, h)
+        ok = ok and form_ok
+        parts.append(text)
+    print("check: %s: %s" % (", ".join(parts), "ok" if ok else "FAILED"))
     sys.exit(0 if ok else 1)
 
 
