@@ -8,7 +8,8 @@ reaction history to the cutting force Fc and the thrust force Ff per unit width 
                               [--speed 20] [--rake 0] [--clearance 7] [--edge-radius 0.035]
                               [--friction 0.35] [--cut-length 8] [--damage johnson-cook|none]
                               [--critical-damage 1] [--fracture-energy G_F] [--contact] [--plot-only]
-                              [--check FC_TOL] [--np 1] [--kerf ../../build/kerf] [--out DIR]
+                              [--check FC_TOL] [--check-chip continuous|segmented] [--np 1]
+                              [--kerf ../../build/kerf] [--out DIR]
 
   (no --run)     write DIR/cutting.yaml, DIR/cutting.txt (points), DIR/cutting_fixed.txt (node set)
   --run          write them, run kerf in DIR, post-process
