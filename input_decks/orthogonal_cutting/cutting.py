@@ -104,7 +104,8 @@ def damage_block(w):
 
 
 def fracture_energy(w):
-    return (1.0 - w["nu"] ** 2) * w["toughness"] ** 2 / w["E"]  # Ti6Al4V: 2.35e4 J/m^2, AISI 4340: 1.61e4
+    """The workpiece's default G_f, rounded to 100 J/m^2 as the decks write it."""
+    return round((1.0 - w["nu"] ** 2) * w["toughness"] ** 2 / w["E"], -2)  # Ti6Al4V: 23,500 J/m^2, AISI 4340: 16,100
 
 
 # ---- the scene, in units of the uncut chip thickness h ---------------------------------------------
@@ -137,7 +138,7 @@ def workpiece_defaults(a):
     """The friction and fracture energy a run uses: the options' where given, else the workpiece's."""
     w = WORKPIECES[a.material]
     friction = w["friction"] if a.friction is None else a.friction
-    gf = round(fracture_energy(w), -2) if a.fracture_energy is None else a.fracture_energy
+    gf = fracture_energy(w) if a.fracture_energy is None else a.fracture_energy
     return w, friction, gf
 
 
@@ -146,17 +147,17 @@ def tag_of(variant, h_mm, a):
     tag = "%s_h%.2f" % (variant, h_mm)
     if a.material != DEFAULT_WORKPIECE:
         tag += "_" + a.material
-    for key, fmt in (("speed", "_v%g"), ("rake", "_rake%g"), ("clearance", "_clear%g"), ("edge_radius", "_r%g"),
-                     ("cut_length", "_cut%g")):
-        if getattr(a, key) != DEFAULTS[key]:
-            tag += fmt % getattr(a, key)
-        if key == "edge_radius" and friction != w["friction"]:
-            tag += "_mu%g" % friction
+    for value, default, fmt in ((a.speed, DEFAULTS["speed"], "_v%g"), (a.rake, DEFAULTS["rake"], "_rake%g"),
+                                (a.clearance, DEFAULTS["clearance"], "_clear%g"),
+                                (a.edge_radius, DEFAULTS["edge_radius"], "_r%g"), (friction, w["friction"], "_mu%g"),
+                                (a.cut_length, DEFAULTS["cut_length"], "_cut%g")):
+        if value != default:
+            tag += fmt % value
     if a.damage != DEFAULTS["damage"]:
         tag += "_" + a.damage.replace("-", "_")
     if a.critical_damage != DEFAULTS["critical_damage"]:
         tag += "_dc%g" % a.critical_damage
-    if a.damage == "johnson-cook" and gf != round(fracture_energy(w), -2):
+    if a.damage == "johnson-cook" and gf != fracture_energy(w):
         tag += "_gf%g" % (gf / 1e3)
     if a.contact:
         tag += "_contact"
