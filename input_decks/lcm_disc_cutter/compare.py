@@ -6,15 +6,9 @@ normal force against penetration (with the CSM band), or against the rolling spe
 
 Needs Debian's python3-matplotlib (scripts/setup.sh --bench-tools).
 """
-import argparse, csv, os, re
+import argparse, os
 
-from lcm import CSM
-
-
-def speed_of(folder, penetration):
-    """The rolling speed of a run, read back from its deck (Position X: "X0 + SPEED*t")."""
-    deck = open(os.path.join(folder, "p%g" % penetration, "lcm.yaml")).read()
-    return float(re.search(r'Position X: "[^"]*\+ *([0-9.eE+-]+)\*t"', deck).group(1))
+from lcm import CSM, read_sweep, speed_of
 
 
 def main():
@@ -35,7 +29,7 @@ def main():
     points = []
     for item in args.sweeps:
         folder, _, label = item.partition("=")
-        rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(open(os.path.join(folder, "sweep.csv")))]
+        rows = read_sweep(folder)
         rows.sort(key=lambda r: r["penetration_mm"])
         if args.x == "penetration":
             ax.errorbar([r["penetration_mm"] for r in rows], [r["normal_kN"] for r in rows],

@@ -4,16 +4,23 @@ force history (Kerf's lcm_Disc.csv) to mean normal and rolling forces over the s
 cut, and plots them against penetration beside the CSM-model band of ../../../shared/REFERENCE.md.
 
   /usr/bin/python3 lcm.py [--variant tiny|coarse|medium|full|narrow-coarse|narrow-medium|narrow-full] [--pen 3 4 6 7] [--speed 5]
-                 [--kerf build/kerf] [--np 1] [--out results/coarse]
+                 [--kerf build/kerf] [--np 1] [--jobs 1] [--phases 1] [--reuse] [--out results/coarse]
                  [--damage tension|tension-compression|none] [--no-plot | --plot-only]
+
+--jobs runs that many penetrations at once; --phases K runs each penetration K times with the disc's
+line of cut moved across the lattice by dx/K and averages them (a lattice-independent mean at a
+coarse spacing); --reuse takes back a run whose folder already holds the same deck and a finished
+force history (a sweep that was stopped goes on where it stopped).
 
 The plots need Debian's python3-matplotlib (scripts/setup.sh --bench-tools installs it), hence
 /usr/bin/python3 rather than another python3 on the PATH.
 
-Writes OUT/sweep.csv (penetration, mean normal, mean rolling, their standard deviations, run
-time), OUT/lcm_forces.png and OUT/lcm_force_time.png; each run's files stay in OUT/p<P>/.
+Writes OUT/sweep.csv (penetration, mean normal, mean rolling, their standard deviations, the mean
+normal force's standard error by batch means, run time), OUT/lcm_forces.png and
+OUT/lcm_force_time.png; each run's files stay in OUT/p<P>/ (OUT/p<P>-y<k>/ for phase k > 0), and
+it prints the normal force's least-squares slope against penetration.
 """
-import argparse, csv, math, os, subprocess, sys, time
+import argparse, concurrent.futures, csv, math, os, re, subprocess, sys, time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from scene_tools import kerf_command  # noqa: E402
@@ -62,7 +69,10 @@ MATERIALS = {"lps": 'Material Model: "Elastic"', "pals": 'Material Model: "Pals"
              "pals-keep": 'Material Model: "Pals"\n      Damaged Multipliers: "Keep"'}
 
 
-def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, material="lps", contact_radius=0.6):
+def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, material="lps", contact_radius=0.6,
+         disc_y=0.0):
+    """The deck's text, the disc centre's start x and its travel. disc_y (m) moves the disc's line of
+    cut across the block: 0 is midway between two rows of points (an even number of rows)."""
     v = VARIANTS[variant]
     dx = v["dx"]
     horizon = 3.2 * dx  # the paper's delta / dx (16 mm / 5 mm), kept at every spacing
@@ -70,7 +80,8 @@ def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, mate
     chord = math.sqrt(2 * R * p)  # half length of the contact along the cut
     x0 = -chord - dx              # the disc starts just clear of the block
     travel = v["lx"] + 2 * chord + dx
-    text = open(os.path.join(HERE, "lcm_template.yaml")).read()
+    with open(os.path.join(HERE, "lcm_template.yaml")) as f:
+        text = f.read()
     text = text.replace('Material Model: "Elastic"', MATERIALS[material])
     nx, ny, nz = (round(v[k] / dx) for k in ("lx", "ly", "lz"))
     subs = {
@@ -78,7 +89,7 @@ def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, mate
         "LX": repr(v["lx"]), "LY": repr(v["ly"]), "LZ": repr(v["lz"]),
         "NX": str(nx), "NY": str(ny), "NZ": str(nz), "HORIZON": repr(horizon),
         "SEARCH": repr(max(0.9, 1.5 * contact_radius) * dx), "CONTACT": repr(contact_radius * dx),
-        "PEN": repr(p), "SPEED": repr(speed), "X0": repr(x0), "FINAL": repr(travel / speed),
+        "DISCY": repr(disc_y), "PEN": repr(p), "SPEED": repr(speed), "X0": repr(x0), "FINAL": repr(travel / speed),
         "KPEN": "%.3e" % (10 * 29.8e9 / dx ** 2), "OUTFREQ": str(v["outfreq"]),
     }
     if compressive is not None and damage == "tension-compression":
@@ -90,6 +101,8 @@ def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, mate
                 name, value = line.split(": ")
                 lines[k] = "%s: %.6g" % (name, energy_scaled_stretch(float(value), horizon))
         subs["DAMAGE\n"] = "\n".join(lines)
+    if disc_y == 0.0:  # the default Position Y (0): decks written before --phases stay byte-identical
+        text = text.replace('      Position Y: "DISCY"\n', "")
     if DAMAGE[damage] is None:
         text = text.replace("  Damage Models:\nDAMAGE", "").replace('      Damage Model: "Rock Failure"\n', "")
         del subs["DAMAGE\n"]
@@ -114,6 +127,134 @@ def stats(values):
     return m, s
 
 
+BATCHES = 8  # the steady window's samples in this many consecutive batches for the standard error
+
+
+def standard_error(values, batches=BATCHES):
+    """The standard error of the mean of a correlated time series by batch means: the standard
+    deviation of the means of `batches` consecutive batches over sqrt(batches). Successive force
+    samples are correlated (a chip forms over several), so std/sqrt(n) would understate it."""
+    n = len(values) // batches
+    if n < 1:
+        return float("nan")
+    means = [sum(values[k * n:(k + 1) * n]) / n for k in range(batches)]
+    return stats(means)[1] / math.sqrt(batches)
+
+
+def trend(results):
+    """Least-squares slope (kN/mm) of the mean normal force against penetration, weighted by the
+    means' standard errors, and the slope's standard error."""
+    pts = [(r["penetration_mm"], r["normal_kN"], r["normal_se_kN"]) for r in results]
+    if len(pts) < 2 or not all(se > 0 for _, _, se in pts):
+        return float("nan"), float("nan")
+    w = [1 / se ** 2 for _, _, se in pts]
+    sw = sum(w)
+    xm = sum(wi * x for wi, (x, _, _) in zip(w, pts)) / sw
+    ym = sum(wi * y for wi, (_, y, _) in zip(w, pts)) / sw
+    sxx = sum(wi * (x - xm) ** 2 for wi, (x, _, _) in zip(w, pts))
+    if sxx == 0:
+        return float("nan"), float("nan")
+    slope = sum(wi * (x - xm) * (y - ym) for wi, (x, y, _) in zip(w, pts)) / sxx
+    return slope, 1 / math.sqrt(sxx)
+
+
+def run_folder(out, pen, phase):
+    """A run's folder: OUT/p<P> for the first lattice phase (as before --phases), OUT/p<P>-y<k> after."""
+    return os.path.join(out, "p%g" % pen if phase == 0 else "p%g-y%d" % (pen, phase))
+
+
+def finished(run, text):
+    """Whether `run` holds a finished run of this deck: the same lcm.yaml but for comments and a
+    force history that reaches the final time (to within one output interval)."""
+    deck_path, csv_path = os.path.join(run, "lcm.yaml"), os.path.join(run, "lcm_Disc.csv")
+    if not (os.path.exists(deck_path) and os.path.exists(csv_path)):
+        return False
+    statements = lambda deck_text: [l for l in deck_text.splitlines() if not l.lstrip().startswith("#")]
+    with open(deck_path) as f:
+        if statements(f.read()) != statements(text):  # the same deck but for its comments
+            return False
+    with open(csv_path) as f:
+        rows = list(csv.DictReader(f))
+    if len(rows) < 2:
+        return False
+    final = float(re.search(r"Final Time: ([0-9.eE+-]+)", text).group(1))
+    t1, t0 = float(rows[-1]["time"]), float(rows[-2]["time"])
+    return t1 >= final - 1.5 * (t1 - t0)
+
+
+def run_one(args, pen, phase):
+    """Writes and runs (or, with --reuse, takes back) one penetration at one lattice phase; returns
+    its steady-window samples and figures."""
+    v = VARIANTS[args.variant]
+    run = run_folder(args.out, pen, phase)
+    os.makedirs(run, exist_ok=True)
+    text, x0, travel = deck(args.variant, pen, args.speed, args.damage, args.stretch_scaling, args.compressive_stretch,
+                            args.material, args.contact_radius, disc_y=phase * v["dx"] / args.phases)
+    wall_path = os.path.join(run, "wall_s.txt")  # the run's wall time, kept for a reused run's sweep row
+    if args.reuse and finished(run, text):
+        print("p = %g mm, phase %d: reusing the finished run in %s" % (pen, phase, run), flush=True)
+        wall = float("nan")
+        if os.path.exists(wall_path):
+            with open(wall_path) as f:
+                wall = float(f.read())
+    else:
+        with open(os.path.join(run, "lcm.yaml"), "w") as f:
+            f.write(text)
+        cmd = kerf_command(args.kerf, "lcm.yaml", args.np, "--quiet")
+        start = time.time()
+        r = subprocess.run(cmd, cwd=run, capture_output=True, text=True)
+        wall = round(time.time() - start, 1)  # as kept in wall_s.txt, so a reused run sums the same
+        if r.returncode != 0:
+            raise RuntimeError("kerf failed for p = %g mm, phase %d:\n%s" % (pen, phase, r.stderr))
+        with open(wall_path, "w") as f:
+            f.write("%.1f\n" % wall)
+    with open(os.path.join(run, "lcm_Disc.csv")) as f:
+        rows = list(csv.DictReader(f))
+    finite = all(math.isfinite(float(x[k])) for x in rows for k in ("normal", "rolling", "side"))
+    s = steady(rows, x0, travel, args.speed, v["lx"])
+    normal = [float(x["normal"]) / 1000 for x in s]
+    rolling = [float(x["rolling"]) / 1000 for x in s]
+    # The side force's median: fragments thrown against the disc's flank give single samples
+    # of several MN that would swamp a mean of a force that is zero by symmetry.
+    side = sorted(float(x["side"]) / 1000 for x in s)[len(s) // 2]
+    n_mean, n_std = stats(normal)
+    print("p = %g mm, phase %d: normal %.1f +- %.1f kN (standard error %.1f), rolling %.2f kN, side (median) %.2f kN"
+          " (%d samples, %.0f s)" % (pen, phase, n_mean, n_std, standard_error(normal), stats(rolling)[0], side,
+                                     len(s), wall), flush=True)
+    return dict(rows=rows, normal=normal, rolling=rolling, side=side, finite=finite, wall=wall)
+
+
+def combine(pen, runs):
+    """One penetration's sweep row from its runs at every lattice phase: the mean over the phases
+    of each run's mean, the samples' pooled standard deviation, and the standard error from the
+    runs' batch means together (so the spread between phases counts)."""
+    normal_means = [stats(r["normal"])[0] for r in runs]
+    pooled = lambda key: math.sqrt(sum(stats(r[key])[1] ** 2 for r in runs) / len(runs))
+    batch_means = []
+    for r in runs:
+        n = len(r["normal"]) // BATCHES
+        batch_means += [sum(r["normal"][k * n:(k + 1) * n]) / n for k in range(BATCHES)]
+    se = stats(batch_means)[1] / math.sqrt(len(batch_means))
+    return dict(penetration_mm=pen, normal_kN=sum(normal_means) / len(runs), normal_std_kN=pooled("normal"),
+                rolling_kN=sum(stats(r["rolling"])[0] for r in runs) / len(runs), rolling_std_kN=pooled("rolling"),
+                side_kN=sorted(r["side"] for r in runs)[len(runs) // 2], samples=sum(len(r["normal"]) for r in runs),
+                wall_s=round(sum(r["wall"] for r in runs), 1), finite=int(all(r["finite"] for r in runs)),
+                normal_se_kN=se, phases=len(runs),
+                phase_normals_kN=" ".join("%.1f" % m for m in normal_means))
+
+
+def speed_of(folder, penetration):
+    """The rolling speed of a run, read back from its deck (Position X: "X0 + SPEED*t")."""
+    with open(os.path.join(folder, "p%g" % penetration, "lcm.yaml")) as f:
+        return float(re.search(r'Position X: "[^"]*\+ *([0-9.eE+-]+)\*t"', f.read()).group(1))
+
+
+def read_sweep(folder):
+    """FOLDER/sweep.csv's rows, numbers as floats (the phases' means stay a string)."""
+    with open(os.path.join(folder, "sweep.csv")) as f:
+        return [{k: (x if k == "phase_normals_kN" else float(x)) for k, x in r.items()} for r in csv.DictReader(f)]
+
+
 def main():
     a = argparse.ArgumentParser()
     a.add_argument("--variant", default="coarse", choices=sorted(VARIANTS))
@@ -123,6 +264,12 @@ def main():
     a.add_argument("--speed", type=float, default=5.0)
     a.add_argument("--kerf", default=os.path.join(HERE, "..", "..", "build", "kerf"))
     a.add_argument("--np", type=int, default=1)
+    a.add_argument("--jobs", type=int, default=1, help="runs at once (each on --np ranks)")
+    a.add_argument("--phases", type=int, default=1,
+                   help="run each penetration with the disc's line of cut at this many positions across the "
+                        "lattice (k dx / PHASES, k = 0 .. PHASES-1) and average them")
+    a.add_argument("--reuse", action="store_true",
+                   help="take back a run whose folder holds the same deck and a finished force history")
     a.add_argument("--damage", default="tension", choices=sorted(DAMAGE))
     a.add_argument("--stretch-scaling", default="fixed", choices=["fixed", "energy"],
                    help="fixed: the paper's critical stretch at every spacing; energy: scaled with the horizon so "
@@ -143,43 +290,37 @@ def main():
     a.add_argument("--no-plot", action="store_true")
     a.add_argument("--plot-only", action="store_true", help="plot OUT/sweep.csv and the runs' histories again")
     args = a.parse_args()
-    out = args.out or os.path.join(HERE, "results", args.variant)
+    if args.jobs < 1 or args.phases < 1:
+        a.error("--jobs and --phases must be at least 1")
+    args.out = args.out or os.path.join(HERE, "results", args.variant)
+    out = args.out
     os.makedirs(out, exist_ok=True)
     v = VARIANTS[args.variant]
-    results, histories = [], {}
     if args.plot_only:
-        results = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(open(os.path.join(out, "sweep.csv")))]
-        for r in results:
-            pen = r["penetration_mm"]
-            histories[pen] = list(csv.DictReader(open(os.path.join(out, "p%g" % pen, "lcm_Disc.csv"))))
+        results = read_sweep(out)
+        args.speed = speed_of(out, results[0]["penetration_mm"])  # the runs', not the command line's
+        histories = {r["penetration_mm"]: list(csv.DictReader(open(os.path.join(run_folder(out, r["penetration_mm"], 0),
+                                                                                 "lcm_Disc.csv"))))
+                     for r in results}
         plot(results, histories, out, args, v)
         return
-    for pen in args.pen:
-        run = os.path.join(out, "p%g" % pen)
-        os.makedirs(run, exist_ok=True)
-        text, x0, travel = deck(args.variant, pen, args.speed, args.damage, args.stretch_scaling, args.compressive_stretch,
-                                args.material, args.contact_radius)
-        open(os.path.join(run, "lcm.yaml"), "w").write(text)
-        cmd = kerf_command(args.kerf, "lcm.yaml", args.np, "--quiet")
-        start = time.time()
-        r = subprocess.run(cmd, cwd=run, capture_output=True, text=True)
-        wall = time.time() - start
-        if r.returncode != 0:
-            sys.exit("kerf failed for p = %g mm:\n%s" % (pen, r.stderr))
-        rows = list(csv.DictReader(open(os.path.join(run, "lcm_Disc.csv"))))
-        histories[pen] = rows
-        finite = all(math.isfinite(float(x[k])) for x in rows for k in ("normal", "rolling", "side"))
-        s = steady(rows, x0, travel, args.speed, v["lx"])
-        n_mean, n_std = stats([float(x["normal"]) / 1000 for x in s])
-        r_mean, r_std = stats([float(x["rolling"]) / 1000 for x in s])
-        # The side force's median: fragments thrown against the disc's flank give single samples
-        # of several MN that would swamp a mean of a force that is zero by symmetry.
-        side = sorted(float(x["side"]) / 1000 for x in s)[len(s) // 2]
-        results.append(dict(penetration_mm=pen, normal_kN=n_mean, normal_std_kN=n_std, rolling_kN=r_mean,
-                            rolling_std_kN=r_std, side_kN=side, samples=len(s), wall_s=round(wall, 1),
-                            finite=int(finite)))
-        print("p = %g mm: normal %.1f +- %.1f kN, rolling %.2f +- %.2f kN, side (median) %.2f kN (%d samples, %.0f s)"
-              % (pen, n_mean, n_std, r_mean, r_std, side, len(s), wall), flush=True)
+    tasks = [(pen, phase) for pen in args.pen for phase in range(args.phases)]
+    with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
+        futures = {task: pool.submit(run_one, args, *task) for task in tasks}
+        try:
+            runs = {task: f.result() for task, f in futures.items()}
+        except RuntimeError as e:
+            sys.exit(str(e))
+    results = [combine(pen, [runs[(pen, k)] for k in range(args.phases)]) for pen in args.pen]
+    histories = {pen: runs[(pen, 0)]["rows"] for pen in args.pen}
+    for r in results:
+        print("p = %g mm: normal %.1f +- %.1f kN (standard error %.1f; phases %s), rolling %.2f +- %.2f kN, "
+              "side (median) %.2f kN (%d samples)" % (r["penetration_mm"], r["normal_kN"], r["normal_std_kN"],
+                                                      r["normal_se_kN"], r["phase_normals_kN"], r["rolling_kN"],
+                                                      r["rolling_std_kN"], r["side_kN"], r["samples"]), flush=True)
+    slope, slope_se = trend(results)
+    if math.isfinite(slope):
+        print("normal force against penetration: %.1f +- %.1f kN/mm (weighted least squares)" % (slope, slope_se))
     with open(os.path.join(out, "sweep.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(results[0]))
         w.writeheader()
@@ -218,9 +359,17 @@ def plot(results, histories, out, args, v):
     ps = sorted(CSM)
     ax.fill_between(ps, [CSM[p][0] for p in ps], [CSM[p][1] for p in ps], color="0.85",
                     label="CSM model, tip 12.7-19 mm (normal)")
-    ax.errorbar([r["penetration_mm"] for r in results], [r["normal_kN"] for r in results],
-                yerr=[r["normal_std_kN"] for r in results], fmt="o-", label="Kerf normal (mean, std)")
-    ax.errorbar([r["penetration_mm"] for r in results], [r["rolling_kN"] for r in results],
+    pens = [r["penetration_mm"] for r in results]
+    ax.errorbar(pens, [r["normal_kN"] for r in results], yerr=[r["normal_std_kN"] for r in results], fmt="none",
+                ecolor="C0", alpha=0.35, lw=4, label="Kerf normal, samples' std")
+    if all("normal_se_kN" in r for r in results):  # sweeps written before the standard error have only the std
+        phases = int(results[0].get("phases", 1))
+        ax.errorbar(pens, [r["normal_kN"] for r in results], yerr=[2 * r["normal_se_kN"] for r in results],
+                    fmt="o-", color="C0", capsize=3,
+                    label="Kerf normal, mean +- 2 standard errors" + (" (%d lattice phases)" % phases if phases > 1 else ""))
+    else:
+        ax.plot(pens, [r["normal_kN"] for r in results], "o-", color="C0", label="Kerf normal (mean)")
+    ax.errorbar(pens, [r["rolling_kN"] for r in results], color="C1",
                 yerr=[r["rolling_std_kN"] for r in results], fmt="s-", label="Kerf rolling")
     ax.plot(ps, [0.5 * sum(CSM[p]) * math.tan(0.5 * math.acos((R - p / 1000) / R)) for p in ps], "k--",
             lw=0.8, label="CSM rolling (band middle)")

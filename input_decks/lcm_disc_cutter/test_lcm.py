@@ -1,0 +1,122 @@
+#!/usr/bin/python3
+"""Tests of lcm.py's sweep machinery: the statistics of the steady window (batch-means standard
+error, the phases' combination, the weighted trend) against hand-computed values, the lattice
+phase's deck, the finished-run test behind --reuse, and (with KERF set to the kerf binary) a tiny
+sweep at two phases on two jobs that --reuse then takes back without running kerf again.
+
+  KERF=build/kerf /usr/bin/python3 test_lcm.py
+"""
+import csv, math, os, shutil, subprocess, sys, tempfile, unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import lcm  # noqa: E402
+
+
+def run_of(normal):
+    return dict(normal=normal, rolling=[0.1 * x for x in normal], side=0.0, finite=True, wall=1.0, rows=[])
+
+
+class Statistics(unittest.TestCase):
+    def test_standard_error_of_a_constant_is_zero(self):
+        self.assertEqual(lcm.standard_error([5.0] * 80), 0.0)
+
+    def test_standard_error_is_the_batch_means_spread(self):
+        # 8 batches of 10 equal samples, batch k at value k: the batch means 0..7 have a standard
+        # deviation sqrt(6) (sample variance of 0..7 is 6), so the error is sqrt(6 / 8).
+        values = [float(k) for k in range(8) for _ in range(10)]
+        self.assertAlmostEqual(lcm.standard_error(values), math.sqrt(6.0 / 8.0), places=12)
+
+    def test_standard_error_ignores_the_order_inside_a_batch(self):
+        # std/sqrt(n) would see 80 samples alternating 0, 2 (std 1.006); the batch means are all 1.
+        values = [0.0, 2.0] * 40
+        self.assertEqual(lcm.standard_error(values), 0.0)
+
+    def test_two_phases_average_their_means_and_count_their_spread(self):
+        row = lcm.combine(6.0, [run_of([100.0] * 80), run_of([200.0] * 80)])
+        self.assertEqual(row["normal_kN"], 150.0)
+        self.assertEqual(row["phases"], 2)
+        self.assertEqual(row["phase_normals_kN"], "100.0 200.0")
+        self.assertEqual(row["samples"], 160)
+        # 16 batch means, 8 at 100 and 8 at 200: sample std 50 sqrt(16/15), over sqrt(16).
+        self.assertAlmostEqual(row["normal_se_kN"], 50.0 * math.sqrt(16.0 / 15.0) / 4.0, places=12)
+        self.assertAlmostEqual(row["rolling_kN"], 15.0, places=12)
+
+    def test_trend_of_an_exact_line(self):
+        rows = [dict(penetration_mm=p, normal_kN=100.0 + 10.0 * p, normal_se_kN=5.0) for p in (3, 4, 6, 7)]
+        slope, slope_se = lcm.trend(rows)
+        self.assertAlmostEqual(slope, 10.0, places=12)
+        # sum of w (p - 5)^2 = (4 + 1 + 1 + 4) / 25 = 0.4
+        self.assertAlmostEqual(slope_se, 1.0 / math.sqrt(0.4), places=12)
+
+    def test_trend_weights_the_precise_means(self):
+        # The imprecise point at 7 mm (se 1000) barely moves the slope of the other three's line.
+        rows = [dict(penetration_mm=p, normal_kN=100.0 + 10.0 * p, normal_se_kN=1.0) for p in (3, 4, 6)]
+        rows.append(dict(penetration_mm=7, normal_kN=0.0, normal_se_kN=1000.0))
+        self.assertAlmostEqual(lcm.trend(rows)[0], 10.0, delta=0.01)
+
+
+class Decks(unittest.TestCase):
+    ARGS = ("narrow-full", 6, 5.0, "tension-compression", "fixed", 0.03, "pals-keep", 1.0)
+
+    def test_the_first_phase_is_the_centred_disc(self):
+        text = lcm.deck(*self.ARGS)[0]
+        disc = text[text.index("    Disc:"):text.index("    Floor:")]
+        self.assertIn("Position X", disc)
+        self.assertNotIn("Position Y", disc)  # the default 0: midway between two rows of points
+        self.assertNotIn("DISCY", text)
+
+    def test_a_later_phase_moves_only_the_disc_across_the_lattice(self):
+        statements = lambda text: [l for l in text.splitlines() if not l.startswith("#")]
+        centred = statements(lcm.deck(*self.ARGS)[0])
+        moved = statements(lcm.deck(*self.ARGS, disc_y=0.0025)[0])
+        self.assertEqual([l for l in moved if l not in centred], ['      Position Y: "0.0025"'])
+        self.assertEqual([l for l in centred if l not in moved], [])
+
+    def test_finished_needs_the_same_deck_and_the_whole_history(self):
+        text = lcm.deck(*self.ARGS)[0]
+        final = float(text.split("Final Time: ")[1].split()[0])
+        with tempfile.TemporaryDirectory() as run:
+            open(os.path.join(run, "lcm.yaml"), "w").write(text)
+            def history(t_end):
+                with open(os.path.join(run, "lcm_Disc.csv"), "w") as f:
+                    f.write("time,normal,rolling,side\n")
+                    for k in range(11):
+                        f.write("%r,1,1,0\n" % (t_end * k / 10))
+            history(final)
+            self.assertTrue(lcm.finished(run, text))
+            history(0.5 * final)  # a run that stopped half way
+            self.assertFalse(lcm.finished(run, text))
+            history(final)
+            self.assertFalse(lcm.finished(run, text.replace("0.03", "0.04")))  # another deck
+            self.assertTrue(lcm.finished(run, "# another comment\n" + text))  # comments do not run
+
+
+@unittest.skipUnless(os.environ.get("KERF"), "KERF (the kerf binary) not set")
+class TinySweep(unittest.TestCase):
+    def test_two_phases_on_two_jobs_then_reused(self):
+        out = tempfile.mkdtemp()
+        try:
+            cmd = [sys.executable, os.path.join(HERE, "lcm.py"), "--variant", "tiny", "--pen", "3", "--speed", "10",
+                   "--phases", "2", "--jobs", "2", "--no-plot", "--kerf", os.environ["KERF"], "--out", out]
+            first = subprocess.run(cmd, capture_output=True, text=True)
+            self.assertEqual(first.returncode, 0, first.stderr)
+            self.assertTrue(os.path.exists(os.path.join(out, "p3-y1", "lcm_Disc.csv")))
+            with open(os.path.join(out, "sweep.csv")) as f:
+                sweep = f.read()
+            row = next(csv.DictReader(sweep.splitlines()))
+            phases = [float(x) for x in row["phase_normals_kN"].split()]
+            self.assertEqual(len(phases), 2)
+            self.assertAlmostEqual(float(row["normal_kN"]), sum(phases) / 2, delta=0.1)
+            self.assertGreater(float(row["normal_se_kN"]), 0.0)
+            again = subprocess.run(cmd + ["--reuse"], capture_output=True, text=True)
+            self.assertEqual(again.returncode, 0, again.stderr)
+            self.assertEqual(again.stdout.count("reusing the finished run"), 2)
+            with open(os.path.join(out, "sweep.csv")) as f:
+                self.assertEqual(f.read(), sweep)
+        finally:
+            shutil.rmtree(out)
+
+
+if __name__ == "__main__":
+    unittest.main()
