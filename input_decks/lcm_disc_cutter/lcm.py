@@ -130,15 +130,18 @@ def stats(values):
 BATCHES = 8  # the steady window's samples in this many consecutive batches for the standard error
 
 
-def standard_error(values, batches=BATCHES):
-    """The standard error of the mean of a correlated time series by batch means: the standard
-    deviation of the means of `batches` consecutive batches over sqrt(batches). Successive force
-    samples are correlated (a chip forms over several), so std/sqrt(n) would understate it."""
+def batch_means(values, batches=BATCHES):
+    """The means of `batches` consecutive, equally long batches of a time series (the remainder
+    of len(values) / batches at the end is left out)."""
     n = len(values) // batches
-    if n < 1:
-        return float("nan")
-    means = [sum(values[k * n:(k + 1) * n]) / n for k in range(batches)]
-    return stats(means)[1] / math.sqrt(batches)
+    return [sum(values[k * n:(k + 1) * n]) / n for k in range(batches)] if n >= 1 else []
+
+
+def standard_error(means):
+    """The standard error of a correlated time series' mean from its batch means: their standard
+    deviation over sqrt(number of batches). Successive force samples are correlated (a chip forms
+    over several), so the samples' std / sqrt(n) would understate it."""
+    return stats(means)[1] / math.sqrt(len(means)) if len(means) > 1 else float("nan")
 
 
 def trend(results):
@@ -219,8 +222,8 @@ def run_one(args, pen, phase):
     side = sorted(float(x["side"]) / 1000 for x in s)[len(s) // 2]
     n_mean, n_std = stats(normal)
     print("p = %g mm, phase %d: normal %.1f +- %.1f kN (standard error %.1f), rolling %.2f kN, side (median) %.2f kN"
-          " (%d samples, %.0f s)" % (pen, phase, n_mean, n_std, standard_error(normal), stats(rolling)[0], side,
-                                     len(s), wall), flush=True)
+          " (%d samples, %.0f s)" % (pen, phase, n_mean, n_std, standard_error(batch_means(normal)),
+                                     stats(rolling)[0], side, len(s), wall), flush=True)
     return dict(rows=rows, normal=normal, rolling=rolling, side=side, finite=finite, wall=wall)
 
 
@@ -230,11 +233,7 @@ def combine(pen, runs):
     runs' batch means together (so the spread between phases counts)."""
     normal_means = [stats(r["normal"])[0] for r in runs]
     pooled = lambda key: math.sqrt(sum(stats(r[key])[1] ** 2 for r in runs) / len(runs))
-    batch_means = []
-    for r in runs:
-        n = len(r["normal"]) // BATCHES
-        batch_means += [sum(r["normal"][k * n:(k + 1) * n]) / n for k in range(BATCHES)]
-    se = stats(batch_means)[1] / math.sqrt(len(batch_means))
+    se = standard_error([m for r in runs for m in batch_means(r["normal"])])
     return dict(penetration_mm=pen, normal_kN=sum(normal_means) / len(runs), normal_std_kN=pooled("normal"),
                 rolling_kN=sum(stats(r["rolling"])[0] for r in runs) / len(runs), rolling_std_kN=pooled("rolling"),
                 side_kN=sorted(r["side"] for r in runs)[len(runs) // 2], samples=sum(len(r["normal"]) for r in runs),

@@ -19,18 +19,18 @@ def run_of(normal):
 
 class Statistics(unittest.TestCase):
     def test_standard_error_of_a_constant_is_zero(self):
-        self.assertEqual(lcm.standard_error([5.0] * 80), 0.0)
+        self.assertEqual(lcm.standard_error(lcm.batch_means([5.0] * 80)), 0.0)
 
     def test_standard_error_is_the_batch_means_spread(self):
         # 8 batches of 10 equal samples, batch k at value k: the batch means 0..7 have a standard
         # deviation sqrt(6) (sample variance of 0..7 is 6), so the error is sqrt(6 / 8).
         values = [float(k) for k in range(8) for _ in range(10)]
-        self.assertAlmostEqual(lcm.standard_error(values), math.sqrt(6.0 / 8.0), places=12)
+        self.assertAlmostEqual(lcm.standard_error(lcm.batch_means(values)), math.sqrt(6.0 / 8.0), places=12)
 
     def test_standard_error_ignores_the_order_inside_a_batch(self):
         # std/sqrt(n) would see 80 samples alternating 0, 2 (std 1.006); the batch means are all 1.
         values = [0.0, 2.0] * 40
-        self.assertEqual(lcm.standard_error(values), 0.0)
+        self.assertEqual(lcm.standard_error(lcm.batch_means(values)), 0.0)
 
     def test_two_phases_average_their_means_and_count_their_spread(self):
         row = lcm.combine(6.0, [run_of([100.0] * 80), run_of([200.0] * 80)])
