@@ -20,7 +20,7 @@ normal force's standard error by batch means, run time), OUT/lcm_forces.png and
 OUT/lcm_force_time.png; each run's files stay in OUT/p<P>/ (OUT/p<P>-y<k>/ for phase k > 0), and
 it prints the normal force's least-squares slope against penetration.
 """
-import argparse, concurrent.futures, csv, math, os, re, subprocess, sys, time
+import argparse, concurrent.futures, csv, math, os, re, statistics, subprocess, sys, time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from scene_tools import kerf_command  # noqa: E402
@@ -146,19 +146,21 @@ def standard_error(means):
 
 def trend(results):
     """Least-squares slope (kN/mm) of the mean normal force against penetration, weighted by the
-    means' standard errors, and the slope's standard error."""
+    means' standard errors (1 / se^2), the slope's standard error, and the weighted means of
+    penetration and force that the fitted line passes through."""
+    nan = float("nan")
     pts = [(r["penetration_mm"], r["normal_kN"], r["normal_se_kN"]) for r in results]
     if len(pts) < 2 or not all(se > 0 for _, _, se in pts):
-        return float("nan"), float("nan")
+        return nan, nan, nan, nan
     w = [1 / se ** 2 for _, _, se in pts]
     sw = sum(w)
     xm = sum(wi * x for wi, (x, _, _) in zip(w, pts)) / sw
     ym = sum(wi * y for wi, (_, y, _) in zip(w, pts)) / sw
     sxx = sum(wi * (x - xm) ** 2 for wi, (x, _, _) in zip(w, pts))
     if sxx == 0:
-        return float("nan"), float("nan")
+        return nan, nan, xm, ym
     slope = sum(wi * (x - xm) * (y - ym) for wi, (x, y, _) in zip(w, pts)) / sxx
-    return slope, 1 / math.sqrt(sxx)
+    return slope, 1 / math.sqrt(sxx), xm, ym
 
 
 def run_folder(out, pen, phase):
@@ -185,6 +187,12 @@ def finished(run, text):
     return t1 >= final - 1.5 * (t1 - t0)
 
 
+def say(line):
+    """One line to stdout in one write, so lines of runs in parallel threads do not interleave."""
+    sys.stdout.write(line + "\n")
+    sys.stdout.flush()
+
+
 def run_one(args, pen, phase):
     """Writes and runs (or, with --reuse, takes back) one penetration at one lattice phase; returns
     its steady-window samples and figures."""
@@ -195,7 +203,7 @@ def run_one(args, pen, phase):
                             args.material, args.contact_radius, disc_y=phase * v["dx"] / args.phases)
     wall_path = os.path.join(run, "wall_s.txt")  # the run's wall time, kept for a reused run's sweep row
     if args.reuse and finished(run, text):
-        print("p = %g mm, phase %d: reusing the finished run in %s" % (pen, phase, run), flush=True)
+        say("p = %g mm, phase %d: reusing the finished run in %s" % (pen, phase, run))
         wall = float("nan")
         if os.path.exists(wall_path):
             with open(wall_path) as f:
@@ -221,9 +229,9 @@ def run_one(args, pen, phase):
     # of several MN that would swamp a mean of a force that is zero by symmetry.
     side = sorted(float(x["side"]) / 1000 for x in s)[len(s) // 2]
     n_mean, n_std = stats(normal)
-    print("p = %g mm, phase %d: normal %.1f +- %.1f kN (standard error %.1f), rolling %.2f kN, side (median) %.2f kN"
-          " (%d samples, %.0f s)" % (pen, phase, n_mean, n_std, standard_error(batch_means(normal)),
-                                     stats(rolling)[0], side, len(s), wall), flush=True)
+    say("p = %g mm, phase %d: normal %.1f +- %.1f kN (standard error %.1f), rolling %.2f kN, side (median) %.2f kN"
+        " (%d samples, %.0f s)" % (pen, phase, n_mean, n_std, standard_error(batch_means(normal)),
+                                   stats(rolling)[0], side, len(s), wall))
     return dict(rows=rows, normal=normal, rolling=rolling, side=side, finite=finite, wall=wall)
 
 
@@ -236,7 +244,7 @@ def combine(pen, runs):
     se = standard_error([m for r in runs for m in batch_means(r["normal"])])
     return dict(penetration_mm=pen, normal_kN=sum(normal_means) / len(runs), normal_std_kN=pooled("normal"),
                 rolling_kN=sum(stats(r["rolling"])[0] for r in runs) / len(runs), rolling_std_kN=pooled("rolling"),
-                side_kN=sorted(r["side"] for r in runs)[len(runs) // 2], samples=sum(len(r["normal"]) for r in runs),
+                side_kN=statistics.median(r["side"] for r in runs), samples=sum(len(r["normal"]) for r in runs),
                 wall_s=round(sum(r["wall"] for r in runs), 1), finite=int(all(r["finite"] for r in runs)),
                 normal_se_kN=se, phases=len(runs),
                 phase_normals_kN=" ".join("%.1f" % m for m in normal_means))
@@ -317,7 +325,7 @@ def main():
               "side (median) %.2f kN (%d samples)" % (r["penetration_mm"], r["normal_kN"], r["normal_std_kN"],
                                                       r["normal_se_kN"], r["phase_normals_kN"], r["rolling_kN"],
                                                       r["rolling_std_kN"], r["side_kN"], r["samples"]), flush=True)
-    slope, slope_se = trend(results)
+    slope, slope_se = trend(results)[:2]
     if math.isfinite(slope):
         print("normal force against penetration: %.1f +- %.1f kN/mm (weighted least squares)" % (slope, slope_se))
     with open(os.path.join(out, "sweep.csv"), "w", newline="") as f:
@@ -366,6 +374,11 @@ def plot(results, histories, out, args, v):
         ax.errorbar(pens, [r["normal_kN"] for r in results], yerr=[2 * r["normal_se_kN"] for r in results],
                     fmt="o-", color="C0", capsize=3,
                     label="Kerf normal, mean +- 2 standard errors" + (" (%d lattice phases)" % phases if phases > 1 else ""))
+        slope, slope_se, xm, ym = trend(results)
+        if math.isfinite(slope):
+            ends = [min(pens), max(pens)]
+            ax.plot(ends, [ym + slope * (x - xm) for x in ends], ":", color="C0", lw=1,
+                    label="weighted fit: %.1f +- %.1f kN/mm" % (slope, slope_se))
     else:
         ax.plot(pens, [r["normal_kN"] for r in results], "o-", color="C0", label="Kerf normal (mean)")
     ax.errorbar(pens, [r["rolling_kN"] for r in results], color="C1",
@@ -375,7 +388,7 @@ def plot(results, histories, out, args, v):
     ax.set_xlabel("penetration (mm)")
     ax.set_ylabel("mean force (kN)")
     ax.set_title("LCM disc cutter, %s variant (dx = %g mm), %g m/s" % (args.variant, v["dx"] * 1000, args.speed))
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=7, loc="center", bbox_to_anchor=(0.5, 0.36))  # between the rolling and the normal forces
     fig.tight_layout()
     fig.savefig(os.path.join(out, "lcm_forces.png"), dpi=110)
     fig, ax = plt.subplots(figsize=(6, 4.2))

@@ -1,7 +1,8 @@
 # Linear cutting machine (LCM) test after Butt & Meschke: a 17-inch TBM disc cutter (0.4318 m)
-# rolls over a granite block at a fixed penetration. Placeholders (run_sweep.sh fills them):
-# DX spacing, NX NY NZ points, LX LY LZ block size, HORIZON, PEN penetration, SPEED rolling speed,
-# X0 start of the disc centre, FINAL final time, KPEN penalty stiffness, DAMAGE the damage model.
+# rolls over a granite block at a fixed penetration. Placeholders (lcm.py fills them):
+# NX NY NZ points, LX LY LZ block size, HORIZON, PEN penetration, SPEED rolling speed, X0 start of
+# the disc centre, DISCY its line of cut across the block (the line is dropped for 0, the default),
+# FINAL final time, KPEN penalty stiffness, DAMAGE the damage model.
 # Granite (Colorado red, ../../../shared/REFERENCE.md): rho 2630 kg/m^3, E 50 GPa, nu 0.22
 # (K 29.8 GPa, G 20.5 GPa). The block sits in a rigid box (a floor and four walls, friction 0.5).
 Peridigm:

@@ -38,14 +38,17 @@ class Statistics(unittest.TestCase):
         self.assertEqual(row["phases"], 2)
         self.assertEqual(row["phase_normals_kN"], "100.0 200.0")
         self.assertEqual(row["samples"], 160)
+        self.assertEqual(row["side_kN"], 0.0)
         # 16 batch means, 8 at 100 and 8 at 200: sample std 50 sqrt(16/15), over sqrt(16).
         self.assertAlmostEqual(row["normal_se_kN"], 50.0 * math.sqrt(16.0 / 15.0) / 4.0, places=12)
         self.assertAlmostEqual(row["rolling_kN"], 15.0, places=12)
 
     def test_trend_of_an_exact_line(self):
         rows = [dict(penetration_mm=p, normal_kN=100.0 + 10.0 * p, normal_se_kN=5.0) for p in (3, 4, 6, 7)]
-        slope, slope_se = lcm.trend(rows)
+        slope, slope_se, p_mean, f_mean = lcm.trend(rows)
         self.assertAlmostEqual(slope, 10.0, places=12)
+        self.assertAlmostEqual(p_mean, 5.0, places=12)
+        self.assertAlmostEqual(f_mean, 150.0, places=12)
         # sum of w (p - 5)^2 = (4 + 1 + 1 + 4) / 25 = 0.4
         self.assertAlmostEqual(slope_se, 1.0 / math.sqrt(0.4), places=12)
 
