@@ -318,7 +318,7 @@ def main():
             runs = {task: f.result() for task, f in futures.items()}
         except RuntimeError as e:
             sys.exit(str(e))
-    results = [combine(pen, [runs[(pen, k)] for k in range(args.phases)]) for pen in args.pen]
+    results = [combine(pen, [runs[(pen, k)] for k in range(args.phases)]) for pen in sorted(args.pen)]
     histories = {pen: runs[(pen, 0)]["rows"] for pen in args.pen}
     for r in results:
         print("p = %g mm: normal %.1f +- %.1f kN (standard error %.1f; phases %s), rolling %.2f +- %.2f kN, "
