@@ -70,16 +70,18 @@ MATERIALS = {"lps": 'Material Model: "Elastic"', "pals": 'Material Model: "Pals"
 
 
 def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, material="lps", contact_radius=0.6,
-         disc_y=0.0):
+         disc_y=0.0, stop_at=None):
     """The deck's text, the disc centre's start x and its travel. disc_y (m) moves the disc's line of
-    cut across the block: 0 is midway between two rows of points (an even number of rows)."""
+    cut across the block: 0 is midway between two rows of points (an even number of rows). stop_at
+    (a fraction of the block's length) ends the run when the disc centre gets there, instead of
+    after the disc has left the block."""
     v = VARIANTS[variant]
     dx = v["dx"]
     horizon = 3.2 * dx  # the paper's delta / dx (16 mm / 5 mm), kept at every spacing
     p = pen_mm / 1000.0
     chord = math.sqrt(2 * R * p)  # half length of the contact along the cut
     x0 = -chord - dx              # the disc starts just clear of the block
-    travel = v["lx"] + 2 * chord + dx
+    travel = v["lx"] + 2 * chord + dx if stop_at is None else stop_at * v["lx"] - x0
     with open(os.path.join(HERE, "lcm_template.yaml")) as f:
         text = f.read()
     text = text.replace('Material Model: "Elastic"', MATERIALS[material])
@@ -111,12 +113,13 @@ def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, mate
     return text, x0, travel
 
 
-def steady(rows, x0, travel, speed, lx):
-    """Rows while the whole contact is over the block: the disc centre in the middle half."""
+def steady(rows, x0, travel, speed, lx, end=0.75):
+    """Rows while the whole contact is over the block: the disc centre in the middle half (from a
+    quarter of the block's length to `end` of it)."""
     out = []
     for r in rows:
         xc = x0 + speed * float(r["time"])
-        if 0.25 * lx <= xc <= 0.75 * lx:
+        if 0.25 * lx <= xc <= end * lx:
             out.append(r)
     return out
 
@@ -200,7 +203,8 @@ def run_one(args, pen, phase):
     run = run_folder(args.out, pen, phase)
     os.makedirs(run, exist_ok=True)
     text, x0, travel = deck(args.variant, pen, args.speed, args.damage, args.stretch_scaling, args.compressive_stretch,
-                            args.material, args.contact_radius, disc_y=phase * v["dx"] / args.phases)
+                            args.material, args.contact_radius, disc_y=phase * v["dx"] / args.phases,
+                            stop_at=args.stop_at)
     wall_path = os.path.join(run, "wall_s.txt")  # the run's wall time, kept for a reused run's sweep row
     if args.reuse and finished(run, text):
         say("p = %g mm, phase %d: reusing the finished run in %s" % (pen, phase, run))
@@ -222,7 +226,7 @@ def run_one(args, pen, phase):
     with open(os.path.join(run, "lcm_Disc.csv")) as f:
         rows = list(csv.DictReader(f))
     finite = all(math.isfinite(float(x[k])) for x in rows for k in ("normal", "rolling", "side"))
-    s = steady(rows, x0, travel, args.speed, v["lx"])
+    s = steady(rows, x0, travel, args.speed, v["lx"], min(0.75, args.stop_at or 0.75))
     normal = [float(x["normal"]) / 1000 for x in s]
     rolling = [float(x["rolling"]) / 1000 for x in s]
     # The side force's median: fragments thrown against the disc's flank give single samples
@@ -275,6 +279,10 @@ def main():
     a.add_argument("--phases", type=int, default=1,
                    help="run each penetration with the disc's line of cut at this many positions across the "
                         "lattice (k dx / PHASES, k = 0 .. PHASES-1) and average them")
+    a.add_argument("--stop-at", type=float, default=None, metavar="FRACTION",
+                   help="end each run when the disc centre reaches this fraction of the block's length "
+                        "(0.25 < FRACTION <= 0.75; the steady window ends there too): a shorter run for a check, "
+                        "e.g. of the speed")
     a.add_argument("--reuse", action="store_true",
                    help="take back a run whose folder holds the same deck and a finished force history")
     a.add_argument("--damage", default="tension", choices=sorted(DAMAGE))
@@ -299,6 +307,8 @@ def main():
     args = a.parse_args()
     if args.jobs < 1 or args.phases < 1:
         a.error("--jobs and --phases must be at least 1")
+    if args.stop_at is not None and not 0.25 < args.stop_at <= 0.75:
+        a.error("--stop-at %g: expected a fraction of the block's length in (0.25, 0.75]" % args.stop_at)
     args.out = args.out or os.path.join(HERE, "results", args.variant)
     out = args.out
     os.makedirs(out, exist_ok=True)

@@ -76,6 +76,21 @@ class Decks(unittest.TestCase):
         self.assertEqual([l for l in moved if l not in centred], ['      Position Y: "0.0025"'])
         self.assertEqual([l for l in centred if l not in moved], [])
 
+    def test_stop_at_ends_the_run_with_the_disc_centre_there(self):
+        text, x0, travel = lcm.deck(*self.ARGS, stop_at=0.5)
+        self.assertAlmostEqual(x0 + travel, 0.5 * lcm.VARIANTS["narrow-full"]["lx"], places=12)
+        final = float(text.split("Final Time: ")[1].split()[0])
+        self.assertAlmostEqual(final, travel / 5.0, places=12)
+        full = lcm.deck(*self.ARGS)
+        self.assertEqual(full[1], x0)
+        self.assertGreater(full[2], travel)
+        rows = [dict(time=repr(k * 1e-4)) for k in range(2000)]
+        window = lcm.steady(rows, x0, travel, 5.0, 0.2, end=0.5)
+        xc = [x0 + 5.0 * float(r["time"]) for r in window]
+        self.assertGreaterEqual(min(xc), 0.05)
+        self.assertLessEqual(max(xc), 0.10)
+        self.assertGreater(max(xc), 0.099)
+
     def test_finished_needs_the_same_deck_and_the_whole_history(self):
         text = lcm.deck(*self.ARGS)[0]
         final = float(text.split("Final Time: ")[1].split()[0])
