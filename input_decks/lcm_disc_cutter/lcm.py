@@ -171,23 +171,21 @@ def run_folder(out, pen, phase):
     return os.path.join(out, "p%g" % pen if phase == 0 else "p%g-y%d" % (pen, phase))
 
 
-def finished(run, text):
-    """Whether `run` holds a finished run of this deck: the same lcm.yaml but for comments and a
-    force history that reaches the final time (to within one output interval)."""
+def finished(run, text, final):
+    """The force history of a finished run of this deck in `run`, or None: the same lcm.yaml but
+    for comments and a history that reaches the final time (to within one output interval)."""
     deck_path, csv_path = os.path.join(run, "lcm.yaml"), os.path.join(run, "lcm_Disc.csv")
     if not (os.path.exists(deck_path) and os.path.exists(csv_path)):
-        return False
+        return None
     statements = lambda deck_text: [l for l in deck_text.splitlines() if not l.lstrip().startswith("#")]
     with open(deck_path) as f:
         if statements(f.read()) != statements(text):  # the same deck but for its comments
-            return False
+            return None
     with open(csv_path) as f:
         rows = list(csv.DictReader(f))
-    if len(rows) < 2:
-        return False
-    final = float(re.search(r"Final Time: ([0-9.eE+-]+)", text).group(1))
-    t1, t0 = float(rows[-1]["time"]), float(rows[-2]["time"])
-    return t1 >= final - 1.5 * (t1 - t0)
+    if len(rows) < 2 or float(rows[-1]["time"]) < final - 1.5 * (float(rows[-1]["time"]) - float(rows[-2]["time"])):
+        return None
+    return rows
 
 
 def say(line):
@@ -206,7 +204,8 @@ def run_one(args, pen, phase):
                             args.material, args.contact_radius, disc_y=phase * v["dx"] / args.phases,
                             stop_at=args.stop_at)
     wall_path = os.path.join(run, "wall_s.txt")  # the run's wall time, kept for a reused run's sweep row
-    if args.reuse and finished(run, text):
+    rows = finished(run, text, travel / args.speed) if args.reuse else None
+    if rows is not None:
         say("p = %g mm, phase %d: reusing the finished run in %s" % (pen, phase, run))
         wall = float("nan")
         if os.path.exists(wall_path):
@@ -223,10 +222,10 @@ def run_one(args, pen, phase):
             raise RuntimeError("kerf failed for p = %g mm, phase %d:\n%s" % (pen, phase, r.stderr))
         with open(wall_path, "w") as f:
             f.write("%.1f\n" % wall)
-    with open(os.path.join(run, "lcm_Disc.csv")) as f:
-        rows = list(csv.DictReader(f))
+        with open(os.path.join(run, "lcm_Disc.csv")) as f:
+            rows = list(csv.DictReader(f))
     finite = all(math.isfinite(float(x[k])) for x in rows for k in ("normal", "rolling", "side"))
-    s = steady(rows, x0, travel, args.speed, v["lx"], min(0.75, args.stop_at or 0.75))
+    s = steady(rows, x0, travel, args.speed, v["lx"], args.stop_at or 0.75)
     normal = [float(x["normal"]) / 1000 for x in s]
     rolling = [float(x["rolling"]) / 1000 for x in s]
     # The side force's median: fragments thrown against the disc's flank give single samples

@@ -92,8 +92,8 @@ class Decks(unittest.TestCase):
         self.assertGreater(max(xc), 0.099)
 
     def test_finished_needs_the_same_deck_and_the_whole_history(self):
-        text = lcm.deck(*self.ARGS)[0]
-        final = float(text.split("Final Time: ")[1].split()[0])
+        text, _, travel = lcm.deck(*self.ARGS)
+        final = travel / 5.0
         with tempfile.TemporaryDirectory() as run:
             open(os.path.join(run, "lcm.yaml"), "w").write(text)
             def history(t_end):
@@ -102,12 +102,12 @@ class Decks(unittest.TestCase):
                     for k in range(11):
                         f.write("%r,1,1,0\n" % (t_end * k / 10))
             history(final)
-            self.assertTrue(lcm.finished(run, text))
+            self.assertIsNotNone(lcm.finished(run, text, final))
             history(0.5 * final)  # a run that stopped half way
-            self.assertFalse(lcm.finished(run, text))
+            self.assertIsNone(lcm.finished(run, text, final))
             history(final)
-            self.assertFalse(lcm.finished(run, text.replace("0.03", "0.04")))  # another deck
-            self.assertTrue(lcm.finished(run, "# another comment\n" + text))  # comments do not run
+            self.assertIsNone(lcm.finished(run, text.replace("0.03", "0.04"), final))  # another deck
+            self.assertIsNotNone(lcm.finished(run, "# another comment\n" + text, final))  # comments do not run
 
 
 @unittest.skipUnless(os.environ.get("KERF"), "KERF (the kerf binary) not set")
