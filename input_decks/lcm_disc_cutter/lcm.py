@@ -70,11 +70,12 @@ MATERIALS = {"lps": 'Material Model: "Elastic"', "pals": 'Material Model: "Pals"
 
 
 def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, material="lps", contact_radius=0.6,
-         disc_y=0.0, stop_at=None):
+         disc_y=0.0, stop_at=None, damping=0.0):
     """The deck's text, the disc centre's start x and its travel. disc_y (m) moves the disc's line of
     cut across the block: 0 is midway between two rows of points (an even number of rows). stop_at
     (a fraction of the block's length) ends the run when the disc centre gets there, instead of
-    after the disc has left the block."""
+    after the disc has left the block. damping > 0 writes the Verlet solver's Numerical Damping
+    (the fraction of every point's velocity removed per step)."""
     v = VARIANTS[variant]
     dx = v["dx"]
     horizon = 3.2 * dx  # the paper's delta / dx (16 mm / 5 mm), kept at every spacing
@@ -105,6 +106,8 @@ def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, mate
         subs["DAMAGE\n"] = "\n".join(lines)
     if disc_y == 0.0:  # the default Position Y (0): decks written before --phases stay byte-identical
         text = text.replace('      Position Y: "DISCY"\n', "")
+    if damping > 0.0:  # absent by default: decks written before --numerical-damping stay byte-identical
+        text = text.replace("      Safety Factor: 0.7\n", "      Safety Factor: 0.7\n      Numerical Damping: %.6g\n" % damping)
     if DAMAGE[damage] is None:
         text = text.replace("  Damage Models:\nDAMAGE", "").replace('      Damage Model: "Rock Failure"\n', "")
         del subs["DAMAGE\n"]
@@ -202,7 +205,7 @@ def run_one(args, pen, phase):
     os.makedirs(run, exist_ok=True)
     text, x0, travel = deck(args.variant, pen, args.speed, args.damage, args.stretch_scaling, args.compressive_stretch,
                             args.material, args.contact_radius, disc_y=phase * v["dx"] / args.phases,
-                            stop_at=args.stop_at)
+                            stop_at=args.stop_at, damping=args.numerical_damping)
     wall_path = os.path.join(run, "wall_s.txt")  # the run's wall time, kept for a reused run's sweep row
     rows = finished(run, text, travel / args.speed) if args.reuse else None
     if rows is not None:
@@ -296,6 +299,9 @@ def main():
     a.add_argument("--contact-radius", type=float, default=0.6,
                    help="the fragments' Short Range Force contact radius / dx (default 0.6): how close two points "
                         "whose bond broke come before they repel, so how much load crushed rock carries")
+    a.add_argument("--numerical-damping", type=float, default=0.0, metavar="ETA",
+                   help="the Verlet solver's Numerical Damping: the fraction of every point's velocity removed per "
+                        "step (0 <= ETA < 1; default 0, undamped); ETA / dt is the mass-proportional damping rate")
     a.add_argument("--check", nargs=2, type=float, metavar=("LOW_KN", "HIGH_KN"),
                    help="exit 1 unless, at every penetration, every force sample is finite, the mean normal force "
                         "is within [LOW, HIGH] kN, the rolling/normal ratio within [0.02, 0.5] and the side "
@@ -306,6 +312,8 @@ def main():
     args = a.parse_args()
     if args.jobs < 1 or args.phases < 1:
         a.error("--jobs and --phases must be at least 1")
+    if not 0.0 <= args.numerical_damping < 1.0:
+        a.error("--numerical-damping %g: expected a fraction of the velocity per step in [0, 1)" % args.numerical_damping)
     if args.stop_at is not None and not 0.25 < args.stop_at <= 0.75:
         a.error("--stop-at %g: expected a fraction of the block's length in (0.25, 0.75]" % args.stop_at)
     args.out = args.out or os.path.join(HERE, "results", args.variant)

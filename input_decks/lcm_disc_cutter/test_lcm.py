@@ -76,6 +76,14 @@ class Decks(unittest.TestCase):
         self.assertEqual([l for l in moved if l not in centred], ['      Position Y: "0.0025"'])
         self.assertEqual([l for l in centred if l not in moved], [])
 
+    def test_numerical_damping_adds_one_solver_line_and_none_by_default(self):
+        statements = lambda text: [l for l in text.splitlines() if not l.startswith("#")]
+        plain = statements(lcm.deck(*self.ARGS)[0])
+        damped = statements(lcm.deck(*self.ARGS, damping=0.005)[0])
+        self.assertEqual([l for l in damped if l not in plain], ["      Numerical Damping: 0.005"])
+        self.assertEqual(damped.index("      Numerical Damping: 0.005"), damped.index("      Safety Factor: 0.7") + 1)
+        self.assertFalse(any("Numerical Damping" in l for l in plain))
+
     def test_stop_at_ends_the_run_with_the_disc_centre_there(self):
         text, x0, travel = lcm.deck(*self.ARGS, stop_at=0.5)
         self.assertAlmostEqual(x0 + travel, 0.5 * lcm.VARIANTS["narrow-full"]["lx"], places=12)
