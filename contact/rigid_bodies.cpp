@@ -61,6 +61,11 @@ ComponentSpec RigidBodies::tool_spec() {
       .required_double("Penalty Stiffness", "N/m^4",
                        "force per unit volume per metre of penetration (about 10 K / dx^2 is a fair start)", 0.0, true)
       .optional_double("Friction Coefficient", 0.0, "", "Coulomb friction coefficient", 0.0)
+      .optional_string("Friction Model", "Velocity",
+                       "Velocity: mu N against the sliding velocity, capped at the force that stops it within a step "
+                       "(a viscosity below a few m/s: rate-dependent); Stick Slip: a penalty on the tangential slip "
+                       "bounded by mu N (rate-independent)",
+                       {"Velocity", "Stick Slip"})
       .optional_int("Output Frequency", 0,
                     "write a row of the tool's CSV every this many steps (0: with every Exodus record)", 0);
 }
@@ -142,6 +147,11 @@ RigidBodies::RigidBodies(Teuchos::ParameterList& list, const std::string& path, 
     if (t.rolling) t.rolling_normal = unit("Rolling Normal X", "Rolling Normal Y", "Rolling Normal Z");
     t.stiffness = get_double(l, "Penalty Stiffness", p);
     t.friction = get_double(l, "Friction Coefficient", p);
+    if (t.friction > 0 && get_string(l, "Friction Model", p) == "Stick Slip") {
+      t.slip_field = t.name + "_Tangential_Slip";
+      for (char& ch : t.slip_field)
+        if (ch == ' ') ch = '_';
+    }
     t.touches.assign(cloud.block_names.size(), 0);
     const std::string blocks = get_string(l, "Blocks", p);
     if (blocks.empty()) std::fill(t.touches.begin(), t.touches.end(), 1);
@@ -194,6 +204,15 @@ double RigidBodies::distance(const Tool& t, const tool::Vec3& p, tool::Vec3& n) 
   return INFINITY;
 }
 
+void RigidBodies::declare_fields(FieldStore& fields) const {
+  for (const auto& t : tools_)
+    if (!t.slip_field.empty()) {
+      FieldSpec spec{t.slip_field, 3};
+      spec.history = true;  // carried from step to step; a checkpoint keeps it
+      fields.declare(spec);
+    }
+}
+
 void RigidBodies::add_force(Scene& s, double time, double dt, double* f) {
   const double* y = s.fields.get(field::current_position);
   const double* v = s.fields.get(field::velocity);
@@ -216,15 +235,22 @@ void RigidBodies::add_force(Scene& s, double time, double dt, double* f) {
     if (t.rolling) omega = tool::dot(tool::cross(t.rolling_normal, cdot), t.axis) / t.radius;
     const tool::Vec3 w_axis = tool::scale(t.axis, omega);
     std::fill(t.reaction, t.reaction + 9, 0.0);
+    double* slip = !t.slip_field.empty() && dt > 0 ? s.fields.get(t.slip_field) : nullptr;
     for (const auto& b : s.blocks) {
       if (!t.touches[&b - s.blocks.data()]) continue;
       for (int i = b.begin; i < b.end; ++i) {
         const tool::Vec3 p{y[3 * i] - c[0], y[3 * i + 1] - c[1], y[3 * i + 2] - c[2]};
         const double ball = ball_[i];
-        if (tool::dot(p, p) > (t.bound + ball) * (t.bound + ball)) continue;
+        if (tool::dot(p, p) > (t.bound + ball) * (t.bound + ball)) {
+          if (slip) slip[3 * i] = slip[3 * i + 1] = slip[3 * i + 2] = 0.0;
+          continue;
+        }
         tool::Vec3 n;
         const double phi = distance(t, p, n) - ball;
-        if (!(phi < 0)) continue;
+        if (!(phi < 0)) {
+          if (slip) slip[3 * i] = slip[3 * i + 1] = slip[3 * i + 2] = 0.0;  // out of contact: no slip kept
+          continue;
+        }
         const double fn = t.stiffness * -phi;
         tool::Vec3 fi = tool::scale(n, fn);
         if (t.friction > 0) {
@@ -232,12 +258,18 @@ void RigidBodies::add_force(Scene& s, double time, double dt, double* f) {
           const tool::Vec3 spin = tool::cross(w_axis, p);
           tool::Vec3 rel{v[3 * i] - vt[0] - spin[0], v[3 * i + 1] - vt[1] - spin[1], v[3 * i + 2] - vt[2] - spin[2]};
           rel = tool::sub(rel, tool::scale(n, tool::dot(rel, n)));
-          const double w = tool::norm(rel);
-          // Coulomb, capped at the force that stops the sliding within one step (stick): an
-          // explicit step would otherwise overshoot and reverse the sliding every step.
-          if (w > 0) {
-            const double mag = std::min(t.friction * fn, rho[i] * w / (dt > 0 ? dt : INFINITY)) / w;
-            fi = tool::sub(fi, tool::scale(rel, mag));
+          const double bound = t.friction * fn;
+          if (slip) {  // stick-slip on the elastic tangential slip (header)
+            double* gi = slip + 3 * i;
+            tool::Vec3 g{gi[0], gi[1], gi[2]};
+            g = tool::add(tool::sub(g, tool::scale(n, tool::dot(g, n))), tool::scale(rel, dt));
+            const double trial = t.stiffness * tool::norm(g);
+            if (trial > bound) g = tool::scale(g, bound / trial);
+            fi = tool::sub(fi, tool::scale(g, t.stiffness));
+            gi[0] = g[0], gi[1] = g[1], gi[2] = g[2];
+          } else {  // Velocity: Coulomb against w, capped at the force that stops w within one step
+            const double w = tool::norm(rel);
+            if (w > 0) fi = tool::sub(fi, tool::scale(rel, std::min(bound, rho[i] * w / (dt > 0 ? dt : INFINITY)) / w));
           }
         }
         for (int d = 0; d < 3; ++d) f[3 * i + d] += fi[d];

@@ -5,10 +5,21 @@
 //
 // A point stands for its cell, a ball of radius r_i = cbrt(V_i) / 2 here, so the body's surface
 // meets the tool. For a point whose ball is inside a tool (phi = signed distance - r_i < 0,
-// outward normal n at the nearest surface point) the force density is  f = k (-phi) n  +  friction, the friction opposing the tangential
-// velocity w of the point relative to the tool surface there, of magnitude mu |k phi|, capped at
-// rho |w| / dt (the force that makes the point stick within one step: without the cap an explicit
-// step overshoots and the sliding direction flips every step). The tool's reaction is  F = -sum_i f_i V_i,  M = -sum_i (y_i - c) x f_i V_i.
+// outward normal n at the nearest surface point) the force density is  f = k (-phi) n  +  friction.
+// Friction Model "Velocity" (the default): mu N against the point's tangential velocity w relative
+// to the tool surface, capped at rho |w| / dt, the force that stops it within one step (without the
+// cap an explicit step overshoots and the sliding direction flips every step). Below
+// |w| = mu N dt / rho (several m/s for rock under a disc cutter) the cap binds and the friction is a
+// viscosity rho / dt: it scales with the sliding speed, so it is rate-dependent (the LCM scene's
+// forces fall with the cutting speed through it).
+// Friction Model "Stick Slip": a penalty on the tangential slip with a Coulomb bound (explicit
+// codes' penalty friction, Cundall & Strack's): each point in contact carries its elastic slip g (a
+// history field, `<Tool>_Tangential_Slip`), kept on the current tangent plane and advanced by
+// g += w dt; the friction is -k g while k |g| <= mu k |phi| (stick), and mu k |phi| along -g once
+// it would exceed that, g shrunk to the bound (slip). It depends on how far a point has slid, not
+// how fast: a sliding contact drags with mu N at any speed and a stuck one holds without creeping.
+// A point leaving the contact forgets its slip. Without a time step (a static evaluation) both
+// are mu N against w. The tool's reaction is  F = -sum_i f_i V_i,  M = -sum_i (y_i - c) x f_i V_i.
 // Motion: the reference point c(t) follows expressions of t; axisymmetric tools may spin about
 // their axis (Angular Velocity, or Rolling: no slip on a surface with the given normal).
 #include "contact/tool_shapes.hpp"
@@ -28,6 +39,7 @@
 namespace kerf {
 
 class Scene;
+class FieldStore;
 
 class RigidBodies {
  public:
@@ -41,7 +53,11 @@ class RigidBodies {
   const std::string& name(size_t k) const { return tools_[k].name; }
   // Adds the tools' force densities on owned points to `f` (3 per owned point) at time t; keeps
   // this rank's share of each reaction.
+  // Each step of an explicit run advances the tools' tangential slip fields, so it calls this
+  // once per step.
   void add_force(Scene& scene, double t, double dt, double* f);
+  // Declares each frictional tool's tangential slip history field (3 per point).
+  void declare_fields(FieldStore& fields) const;
   // The smallest stable step the penalties allow: 2 sqrt(rho / k) over the points a tool touches.
   double penalty_time_step(const Scene& scene) const;
   // This rank's share of component c (0..8, as reaction_names) of tool k's reaction.
@@ -76,6 +92,7 @@ class RigidBodies {
     bool rolling = false;
     tool::Vec3 rolling_normal{0, 0, 1};
     double stiffness = 0, friction = 0;
+    std::string slip_field;            // "<Tool>_Tangential_Slip" when friction > 0
     std::vector<char> touches;         // per mesh block
     double reaction[9] = {0};          // this rank's share at the last evaluation
     std::FILE* csv = nullptr;

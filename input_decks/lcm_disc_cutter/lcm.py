@@ -70,12 +70,13 @@ MATERIALS = {"lps": 'Material Model: "Elastic"', "pals": 'Material Model: "Pals"
 
 
 def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, material="lps", contact_radius=0.6,
-         disc_y=0.0, stop_at=None, damping=0.0):
+         disc_y=0.0, stop_at=None, damping=0.0, disc_friction="Velocity"):
     """The deck's text, the disc centre's start x and its travel. disc_y (m) moves the disc's line of
     cut across the block: 0 is midway between two rows of points (an even number of rows). stop_at
     (a fraction of the block's length) ends the run when the disc centre gets there, instead of
     after the disc has left the block. damping > 0 writes the Verlet solver's Numerical Damping
-    (the fraction of every point's velocity removed per step)."""
+    (the fraction of every point's velocity removed per step). disc_friction is the disc's Friction
+    Model (contact/rigid_bodies.hpp)."""
     v = VARIANTS[variant]
     dx = v["dx"]
     horizon = 3.2 * dx  # the paper's delta / dx (16 mm / 5 mm), kept at every spacing
@@ -106,6 +107,10 @@ def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, mate
         subs["DAMAGE\n"] = "\n".join(lines)
     if disc_y == 0.0:  # the default Position Y (0): decks written before --phases stay byte-identical
         text = text.replace('      Position Y: "DISCY"\n', "")
+    if disc_friction != "Velocity":  # the default model's decks stay byte-identical
+        disc = "      Friction Coefficient: 0.2\n"
+        assert text.count(disc) == 1
+        text = text.replace(disc, disc + '      Friction Model: "%s"\n' % disc_friction)
     if damping > 0.0:  # absent by default: decks written before --numerical-damping stay byte-identical
         text = text.replace("      Safety Factor: 0.7\n", "      Safety Factor: 0.7\n      Numerical Damping: %.6g\n" % damping)
     if DAMAGE[damage] is None:
@@ -205,7 +210,8 @@ def run_one(args, pen, phase):
     os.makedirs(run, exist_ok=True)
     text, x0, travel = deck(args.variant, pen, args.speed, args.damage, args.stretch_scaling, args.compressive_stretch,
                             args.material, args.contact_radius, disc_y=phase * v["dx"] / args.phases,
-                            stop_at=args.stop_at, damping=args.numerical_damping)
+                            stop_at=args.stop_at, damping=args.numerical_damping,
+                            disc_friction=args.disc_friction)
     wall_path = os.path.join(run, "wall_s.txt")  # the run's wall time, kept for a reused run's sweep row
     rows = finished(run, text, travel / args.speed) if args.reuse else None
     if rows is not None:
@@ -302,6 +308,9 @@ def main():
     a.add_argument("--numerical-damping", type=float, default=0.0, metavar="ETA",
                    help="the Verlet solver's Numerical Damping: the fraction of every point's velocity removed per "
                         "step (0 <= ETA < 1; default 0, undamped); ETA / dt is the mass-proportional damping rate")
+    a.add_argument("--disc-friction", default="Velocity", choices=["Velocity", "Stick Slip"],
+                   help="the disc's Friction Model: Velocity (default; rate-dependent at slow sliding) or Stick Slip "
+                        "(a penalty on the tangential slip bounded by mu N: rate-independent)")
     a.add_argument("--check", nargs=2, type=float, metavar=("LOW_KN", "HIGH_KN"),
                    help="exit 1 unless, at every penetration, every force sample is finite, the mean normal force "
                         "is within [LOW, HIGH] kN, the rolling/normal ratio within [0.02, 0.5] and the side "

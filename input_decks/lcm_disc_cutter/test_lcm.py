@@ -84,6 +84,14 @@ class Decks(unittest.TestCase):
         self.assertEqual(damped.index("      Numerical Damping: 0.005"), damped.index("      Safety Factor: 0.7") + 1)
         self.assertFalse(any("Numerical Damping" in l for l in plain))
 
+    def test_disc_friction_names_the_model_on_the_disc_only(self):
+        statements = lambda text: [l for l in text.splitlines() if not l.startswith("#")]
+        plain = statements(lcm.deck(*self.ARGS)[0])
+        text = lcm.deck(*self.ARGS, disc_friction="Stick Slip")[0]
+        self.assertEqual([l for l in statements(text) if l not in plain], ['      Friction Model: "Stick Slip"'])
+        disc = text[text.index("    Disc:"):text.index("    Floor:")]
+        self.assertIn('Friction Model: "Stick Slip"', disc)
+
     def test_stop_at_ends_the_run_with_the_disc_centre_there(self):
         text, x0, travel = lcm.deck(*self.ARGS, stop_at=0.5)
         self.assertAlmostEqual(x0 + travel, 0.5 * lcm.VARIANTS["narrow-full"]["lx"], places=12)

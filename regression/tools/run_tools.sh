@@ -7,6 +7,11 @@
 #     (no spin) the drag reaches at most the Coulomb bound mu N and at least 0.6 mu N (points under
 #     the tip partly stick and ride along with it); the side force vanishes by symmetry. The sliding
 #     run on 2 ranks gives the same reactions (1e-6).
+#  2b. Friction Model "Stick Slip" (a penalty on the tangential slip with the Coulomb bound) is
+#     rate-independent: sliding at 20 and at 10 m/s over the same stretch of the block drags with
+#     the same mu N (2 %), at least 0.9 mu N. The default "Velocity" model's drag at both speeds is
+#     printed beside it (its cap at the force that stops a point within one step makes it a
+#     viscosity at slow sliding).
 #  3. the reactions are also Exodus global variables (Disc_Normal_Force, ...).
 #  4. a tool's own Output Frequency: resting.yaml with Exodus records every 100 steps and the
 #     floor's CSV every 7 steps writes exactly every 7th row of the every-step run's CSV.
@@ -65,6 +70,22 @@ python3 -c "import sys; r = $slide_rolling / (0.3 * $slide_normal); sys.exit(not
 python3 -c "import sys; sys.exit(abs($roll_side) > 1e-3 * $roll_normal or abs($slide_side) > 1e-3 * $slide_normal)" || fail "side force"
 python3 -c "import sys; sys.exit(abs($slide_np2_normal / $slide_normal - 1) > 1e-6 or abs($slide_np2_rolling / $slide_rolling - 1) > 1e-6)" ||
   fail "2 ranks give other reactions ($slide_np2_normal, $slide_np2_rolling)"
+for model in velocity stickslip; do
+  for speed in 20 10; do
+    d=rate_${model}_$speed && mkdir -p $d
+    final=$(python3 -c "print(1.5e-3 * 20 / $speed)")
+    sed -e "s/ROLLING/false/" -e "s/+ 20.0\*t/+ $speed.0*t/" -e "s/Final Time: 1.5e-3/Final Time: $final/" "$here/rolling.yaml" > $d/rolling.yaml
+    [ $model = stickslip ] && sed -i 's/^      Friction Coefficient: 0.3$/      Friction Coefficient: 0.3\n      Friction Model: "Stick Slip"/' $d/rolling.yaml
+    grep -q "+ $speed.0\*t" $d/rolling.yaml || fail "could not write the $speed m/s deck"
+    (cd $d && "$kerf" rolling.yaml --quiet) || fail "$d run"
+    t0=$(python3 -c "print(0.0008 * 20 / $speed)") t1=$(python3 -c "print(0.0014 * 20 / $speed)")
+    eval "${model}_${speed}=$(python3 -c "print($(mean $d/rolling_Disc.csv rolling $t0 $t1) / (0.3 * $(mean $d/rolling_Disc.csv normal $t0 $t1)))")"
+  done
+done
+grep -q '"Stick Slip"' rate_stickslip_10/rolling.yaml || fail "could not write the Stick Slip deck"
+echo "sliding drag / mu N at 20 and 10 m/s: Velocity $velocity_20, $velocity_10; Stick Slip $stickslip_20, $stickslip_10"
+python3 -c "import sys; sys.exit(not (abs($stickslip_10 / $stickslip_20 - 1) < 0.02 and min($stickslip_10, $stickslip_20) > 0.9))" ||
+  fail "Stick Slip friction depends on the sliding speed or does not reach mu N"
 if command -v ncdump > /dev/null; then
   ncdump -v name_glo_var slide/rolling.e | grep -q '"Disc_Normal_Force"' || fail "no Disc_Normal_Force global variable"
 fi

@@ -520,6 +520,7 @@ void Simulation::build_scene() {
   for (auto& c : s.conditions) s.has_body_force = s.has_body_force || c->needs_body_force();
   if (s.has_body_force) f.declare({field::body_force, 3});
   if (s.contact || s.tools) f.declare({"Contact_Force_Density", 3});
+  if (s.tools) s.tools->declare_fields(f);
   for (const auto& ol : output_lists_)
     for (const auto* v : ol.variables) {
       for (const auto& d : v->declares) {
