@@ -55,6 +55,10 @@ ComponentSpec RigidBodies::tool_spec() {
       .optional_double("Cutting Direction Z", 0.0, "", "")
       .optional_string("Angular Velocity", "", "spin about the axis: an expression of t (rad/s); discs, cylinders, spheres")
       .optional_bool("Rolling", false, "spin so that the rim rolls without slip on a surface of normal Rolling Normal")
+      .optional_bool("Free Spin", false,
+                     "turn freely about the axis under the contact's moment (a disc on its bearing), starting at the "
+                     "Rolling or Angular Velocity rate of the first step (0 without either); needs Moment of Inertia")
+      .optional_double("Moment of Inertia", 0.0, "kg m^2", "about the axis, for Free Spin", 0.0)
       .optional_double("Rolling Normal X", 0.0, "", "outward normal of the surface rolled on (normalized)")
       .optional_double("Rolling Normal Y", 0.0, "", "")
       .optional_double("Rolling Normal Z", 1.0, "", "")
@@ -145,6 +149,12 @@ RigidBodies::RigidBodies(Teuchos::ParameterList& list, const std::string& path, 
     if (!spin.empty())
       t.spin = std::make_unique<Expression>(spin, std::vector<std::string>{"t"}, join_path(p, "Angular Velocity"));
     if (t.rolling) t.rolling_normal = unit("Rolling Normal X", "Rolling Normal Y", "Rolling Normal Z");
+    t.free_spin = get_bool(l, "Free Spin", p);
+    t.inertia = get_double(l, "Moment of Inertia", p);
+    if (t.free_spin && !round) throw NotSupported(join_path(p, "Free Spin"), "true", "only discs, cylinders and spheres spin");
+    if (t.free_spin && !(t.inertia > 0))
+      throw DeckError(join_path(p, "Moment of Inertia"), "value " + format_number(t.inertia) +
+                                                             ": Free Spin needs the tool's moment of inertia about its axis (> 0, kg m^2)");
     t.stiffness = get_double(l, "Penalty Stiffness", p);
     t.friction = get_double(l, "Friction Coefficient", p);
     if (t.friction > 0 && get_string(l, "Friction Model", p) == "Stick Slip") {
@@ -204,6 +214,14 @@ double RigidBodies::distance(const Tool& t, const tool::Vec3& p, tool::Vec3& n) 
   return INFINITY;
 }
 
+void RigidBodies::resume_at(double time) {
+  for (const auto& t : tools_)
+    if (t.free_spin)
+      throw NotSupported(join_path(t.path, "Free Spin"), "true",
+                         "restarting from a checkpoint: the tool's angular velocity is not in checkpoints yet");
+  resume_time_ = time;
+}
+
 void RigidBodies::declare_fields(FieldStore& fields) const {
   for (const auto& t : tools_)
     if (!t.slip_field.empty()) {
@@ -233,6 +251,11 @@ void RigidBodies::add_force(Scene& s, double time, double dt, double* f) {
     // Rolling without slip: the rim point nearest the surface, c - R n_s, is at rest:
     // cdot + omega a x (-R n_s) = 0 along the motion, so omega = (n_s x cdot) . a / R.
     if (t.rolling) omega = tool::dot(tool::cross(t.rolling_normal, cdot), t.axis) / t.radius;
+    // A free spin starts at that rate and then follows the contact's moment (below).
+    if (t.free_spin) {
+      if (!t.spin_started) t.free_omega = omega, t.spin_started = true;
+      omega = t.free_omega;
+    }
     const tool::Vec3 w_axis = tool::scale(t.axis, omega);
     std::fill(t.reaction, t.reaction + 9, 0.0);
     double* slip = !t.slip_field.empty() && dt > 0 ? s.fields.get(t.slip_field) : nullptr;
@@ -277,6 +300,12 @@ void RigidBodies::add_force(Scene& s, double time, double dt, double* f) {
         const tool::Vec3 M = tool::cross(p, F);
         for (int d = 0; d < 3; ++d) t.reaction[d] += F[d], t.reaction[3 + d] += M[d];
       }
+    }
+    if (t.free_spin && dt > 0) {
+      // I d(omega)/dt = M . a, the moment about the axis summed over ranks (explicit, once a step).
+      double axial = tool::dot({t.reaction[3], t.reaction[4], t.reaction[5]}, t.axis);
+      if (s.num_ranks > 1) MPI_Allreduce(MPI_IN_PLACE, &axial, 1, MPI_DOUBLE, MPI_SUM, s.comm);
+      t.free_omega += dt * axial / t.inertia;
     }
     // Named components: normal = the push of the material on the tool, positive in compression
     // (along the rolling normal for a rolling tool, against a half space's outward normal, up

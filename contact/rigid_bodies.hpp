@@ -21,7 +21,9 @@
 // A point leaving the contact forgets its slip. Without a time step (a static evaluation) both
 // are mu N against w. The tool's reaction is  F = -sum_i f_i V_i,  M = -sum_i (y_i - c) x f_i V_i.
 // Motion: the reference point c(t) follows expressions of t; axisymmetric tools may spin about
-// their axis (Angular Velocity, or Rolling: no slip on a surface with the given normal).
+// their axis (Angular Velocity, or Rolling: no slip on a surface with the given normal), or turn
+// freely under the contact's moment about the axis (Free Spin, I d(omega)/dt = M . a, from the
+// Rolling or Angular Velocity rate at the start): a disc cutter on its bearing.
 #include "contact/tool_shapes.hpp"
 #include "core/expression.hpp"
 #include "core/param_spec.hpp"
@@ -72,7 +74,8 @@ class RigidBodies {
   // Fz, Mx, My, Mz, normal, rolling, side; a wedge's named columns are thrust, cutting, side).
   void write_csv(int step, double time, const std::vector<double>& reactions, int rank, bool record, bool force);
   // After a restart at `time`: each CSV keeps its rows up to that time and continues.
-  void resume_at(double time) { resume_time_ = time; }
+  // A freely spinning tool's rate is not in checkpoints: such a run does not restart.
+  void resume_at(double time);
   // Tool k's reaction components by name: "<Tool>_Force_X" ... "<Tool>_Moment_Z", then
   // "<Tool>_Normal_Force", "_Rolling_Force", "_Side_Force" (a wedge: "_Thrust_Force",
   // "_Cutting_Force", "_Side_Force").
@@ -90,6 +93,8 @@ class RigidBodies {
     std::vector<Expression> position;  // c(t), 3 expressions of t
     std::unique_ptr<Expression> spin;  // angular velocity about the axis (rad/s), or null
     bool rolling = false;
+    bool free_spin = false, spin_started = false;
+    double inertia = 0, free_omega = 0;  // Free Spin: moment of inertia and the current rate
     tool::Vec3 rolling_normal{0, 0, 1};
     double stiffness = 0, friction = 0;
     std::string slip_field;            // "<Tool>_Tangential_Slip" when friction > 0

@@ -53,6 +53,10 @@ DAMAGE = {
 }
 
 
+# kg m^2: --disc-spin free's moment of inertia of the disc about its axle, about that of a 17-inch
+# cutter's steel ring and hub (some 90 kg within its 0.216 m radius). Its value sets how fast the
+# spin settles (within a millisecond at the scene's forces), not the mean forces.
+DISC_INERTIA = 2.0
 PAPER_HORIZON = 0.016  # m: the paper's delta, at which its critical stretch 0.0022 was calibrated
 
 
@@ -70,13 +74,15 @@ MATERIALS = {"lps": 'Material Model: "Elastic"', "pals": 'Material Model: "Pals"
 
 
 def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, material="lps", contact_radius=0.6,
-         disc_y=0.0, stop_at=None, damping=0.0, disc_friction="Velocity"):
+         disc_y=0.0, stop_at=None, damping=0.0, disc_friction="Velocity",
+         disc_spin="prescribed"):
     """The deck's text, the disc centre's start x and its travel. disc_y (m) moves the disc's line of
     cut across the block: 0 is midway between two rows of points (an even number of rows). stop_at
     (a fraction of the block's length) ends the run when the disc centre gets there, instead of
     after the disc has left the block. damping > 0 writes the Verlet solver's Numerical Damping
     (the fraction of every point's velocity removed per step). disc_friction is the disc's Friction
-    Model (contact/rigid_bodies.hpp)."""
+    Model (contact/rigid_bodies.hpp); disc_spin "free" lets it turn on its bearing (Free Spin) instead
+    of prescribing the no-slip rate."""
     v = VARIANTS[variant]
     dx = v["dx"]
     horizon = 3.2 * dx  # the paper's delta / dx (16 mm / 5 mm), kept at every spacing
@@ -111,6 +117,10 @@ def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, mate
         disc = "      Friction Coefficient: 0.2\n"
         assert text.count(disc) == 1
         text = text.replace(disc, disc + '      Friction Model: "%s"\n' % disc_friction)
+    if disc_spin == "free":
+        rolling = "      Rolling: true\n"
+        assert text.count(rolling) == 1
+        text = text.replace(rolling, rolling + "      Free Spin: true\n      Moment of Inertia: %g\n" % DISC_INERTIA)
     if damping > 0.0:  # absent by default: decks written before --numerical-damping stay byte-identical
         text = text.replace("      Safety Factor: 0.7\n", "      Safety Factor: 0.7\n      Numerical Damping: %.6g\n" % damping)
     if DAMAGE[damage] is None:
@@ -211,7 +221,7 @@ def run_one(args, pen, phase):
     text, x0, travel = deck(args.variant, pen, args.speed, args.damage, args.stretch_scaling, args.compressive_stretch,
                             args.material, args.contact_radius, disc_y=phase * v["dx"] / args.phases,
                             stop_at=args.stop_at, damping=args.numerical_damping,
-                            disc_friction=args.disc_friction)
+                            disc_friction=args.disc_friction, disc_spin=args.disc_spin)
     wall_path = os.path.join(run, "wall_s.txt")  # the run's wall time, kept for a reused run's sweep row
     rows = finished(run, text, travel / args.speed) if args.reuse else None
     if rows is not None:
@@ -311,6 +321,9 @@ def main():
     a.add_argument("--disc-friction", default="Velocity", choices=["Velocity", "Stick Slip"],
                    help="the disc's Friction Model: Velocity (default; rate-dependent at slow sliding) or Stick Slip "
                         "(a penalty on the tangential slip bounded by mu N: rate-independent)")
+    a.add_argument("--disc-spin", default="prescribed", choices=["prescribed", "free"],
+                   help="prescribed: the disc spins at the no-slip rate (default); free: it turns on its bearing "
+                        "under the friction's moment (Free Spin, moment of inertia %g kg m^2)" % 2.0)
     a.add_argument("--check", nargs=2, type=float, metavar=("LOW_KN", "HIGH_KN"),
                    help="exit 1 unless, at every penetration, every force sample is finite, the mean normal force "
                         "is within [LOW, HIGH] kN, the rolling/normal ratio within [0.02, 0.5] and the side "

@@ -91,6 +91,9 @@ class Decks(unittest.TestCase):
         self.assertEqual([l for l in statements(text) if l not in plain], ['      Friction Model: "Stick Slip"'])
         disc = text[text.index("    Disc:"):text.index("    Floor:")]
         self.assertIn('Friction Model: "Stick Slip"', disc)
+        free = statements(lcm.deck(*self.ARGS, disc_spin="free")[0])
+        self.assertEqual([l for l in free if l not in plain], ["      Free Spin: true", "      Moment of Inertia: 2"])
+        self.assertEqual(free.index("      Free Spin: true"), free.index("      Rolling: true") + 1)
 
     def test_stop_at_ends_the_run_with_the_disc_centre_there(self):
         text, x0, travel = lcm.deck(*self.ARGS, stop_at=0.5)

@@ -12,6 +12,9 @@
 #     the same mu N (2 %), at least 0.9 mu N. The default "Velocity" model's drag at both speeds is
 #     printed beside it (its cap at the force that stops a point within one step makes it a
 #     viscosity at slow sliding).
+#  2c. Free Spin (a disc on its bearing) with Stick Slip friction drags with less than 5 % of mu N;
+#     the same disc with its spin prescribed at the no-slip rate slips over its sunk-in contact arc
+#     and is pushed on with nearly the full mu N (below -0.9 mu N).
 #  3. the reactions are also Exodus global variables (Disc_Normal_Force, ...).
 #  4. a tool's own Output Frequency: resting.yaml with Exodus records every 100 steps and the
 #     floor's CSV every 7 steps writes exactly every 7th row of the every-step run's CSV.
@@ -83,10 +86,45 @@ for model in velocity stickslip; do
   done
 done
 grep -q '"Stick Slip"' rate_stickslip_10/rolling.yaml || fail "could not write the Stick Slip deck"
+# A disc on its bearing (Free Spin, steel disc 0.1 m x 4 mm: I = m R^2 / 2 = 3.1e-4 kg m^2) with
+# Stick Slip friction: it turns until the friction's moment about the axle vanishes, so it drags
+# little, where the prescribed no-slip spin slips over the sunk-in contact arc with the full mu N.
+for spin in prescribed free; do
+  d=bearing_$spin && mkdir -p $d
+  sed -e "s/ROLLING/true/" -e 's/^      Friction Coefficient: 0.3$/      Friction Coefficient: 0.3\n      Friction Model: "Stick Slip"/' "$here/rolling.yaml" > $d/rolling.yaml
+  [ $spin = free ] && sed -i 's/^      Rolling: true$/      Rolling: true\n      Free Spin: true\n      Moment of Inertia: 3.1e-4/' $d/rolling.yaml
+  (cd $d && "$kerf" rolling.yaml --quiet) || fail "$d run"
+  eval "bearing_${spin}=$(python3 -c "print($(mean $d/rolling_Disc.csv rolling 0.0008 0.0014) / (0.3 * $(mean $d/rolling_Disc.csv normal 0.0008 0.0014)))")"
+done
+grep -q "Free Spin: true" bearing_free/rolling.yaml || fail "could not write the Free Spin deck"
+echo "rolling drag / mu N with Stick Slip: spin prescribed $bearing_prescribed, free spin $bearing_free"
+python3 -c "import sys; sys.exit(not (abs($bearing_free) < 0.05 and $bearing_prescribed < -0.9))" ||
+  fail "a freely spinning disc drags (or the prescribed spin's slip over the contact arc is gone)"
 echo "sliding drag / mu N at 20 and 10 m/s: Velocity $velocity_20, $velocity_10; Stick Slip $stickslip_20, $stickslip_10"
 python3 -c "import sys; sys.exit(not (abs($stickslip_10 / $stickslip_20 - 1) < 0.02 and min($stickslip_10, $stickslip_20) > 0.9))" ||
   fail "Stick Slip friction depends on the sliding speed or does not reach mu N"
 if command -v ncdump > /dev/null; then
   ncdump -v name_glo_var slide/rolling.e | grep -q '"Disc_Normal_Force"' || fail "no Disc_Normal_Force global variable"
 fi
+# 5. Stick Slip's slip is a history field, so a checkpoint keeps it: the sliding run stopped at
+#    0.7 ms and resumed writes the uninterrupted run's force history bit for bit. A Free Spin run
+#    (its rate is not in checkpoints yet) refuses to resume, naming the parameter.
+for d in restart_ref restart_run restart_free; do
+  mkdir -p $d
+  src=rate_stickslip_20/rolling.yaml; [ $d = restart_free ] && src=bearing_free/rolling.yaml
+  sed 's/^  Solver:$/  Restart:\n    Directory: "checkpoints"\n    Interval Steps: 200\n  Solver:/' $src > $d/rolling.yaml
+  grep -q "Interval Steps: 200" $d/rolling.yaml || fail "could not write the $d deck"
+done
+(cd restart_ref && "$kerf" rolling.yaml --quiet) || fail "restart reference run"
+for d in restart_run restart_free; do
+  sed -i 's/Final Time: 1.5e-3/Final Time: 0.0007/' $d/rolling.yaml
+  (cd $d && "$kerf" rolling.yaml --quiet) || fail "$d first part"
+  sed -i 's/Final Time: 0.0007/Final Time: 1.5e-3/' $d/rolling.yaml
+done
+(cd restart_run && "$kerf" rolling.yaml --quiet 2> resume.log) || fail "resumed run"
+grep -q "resuming from" restart_run/resume.log || fail "the second part did not resume from a checkpoint"
+cmp -s restart_ref/rolling_Disc.csv restart_run/rolling_Disc.csv || fail "the resumed Stick Slip run differs from the uninterrupted one"
+(cd restart_free && "$kerf" rolling.yaml --quiet 2> resume.log) && fail "a Free Spin run resumed"
+grep -q "Free Spin" restart_free/resume.log || fail "the refused Free Spin restart does not name the parameter"
+echo "restart: Stick Slip resumed bit for bit; Free Spin refused"
 echo "rigid tools: ok"
