@@ -12,7 +12,8 @@
 #     the same mu N (2 %), at least 0.9 mu N. The default "Velocity" model's drag at both speeds is
 #     printed beside it (its cap at the force that stops a point within one step makes it a
 #     viscosity at slow sliding).
-#  2c. Free Spin (a disc on its bearing) with Stick Slip friction drags with less than 5 % of mu N;
+#  2c. Free Spin (a disc on its bearing) with Stick Slip friction drags with less than 5 % of mu N
+#     (2 ranks: the same force history within 1e-8 of the normal force);
 #     the same disc with its spin prescribed at the no-slip rate slips over its sunk-in contact arc
 #     and is pushed on with nearly the full mu N (below -0.9 mu N).
 #  3. the reactions are also Exodus global variables (Disc_Normal_Force, ...).
@@ -97,6 +98,14 @@ for spin in prescribed free; do
   eval "bearing_${spin}=$(python3 -c "print($(mean $d/rolling_Disc.csv rolling 0.0008 0.0014) / (0.3 * $(mean $d/rolling_Disc.csv normal 0.0008 0.0014)))")"
 done
 grep -q "Free Spin: true" bearing_free/rolling.yaml || fail "could not write the Free Spin deck"
+mkdir -p bearing_free_np2 && cp bearing_free/rolling.yaml bearing_free_np2/
+(cd bearing_free_np2 && "$mpiexec" -n 2 "$kerf" rolling.yaml --quiet) || fail "Free Spin run on 2 ranks"
+python3 -c "
+import csv, sys
+a = list(csv.DictReader(open('bearing_free/rolling_Disc.csv'))); b = list(csv.DictReader(open('bearing_free_np2/rolling_Disc.csv')))
+scale = max(abs(float(r['normal'])) for r in a)
+sys.exit(len(a) != len(b) or max(abs(float(x[k]) - float(y[k])) for x, y in zip(a, b) for k in ('normal', 'rolling')) > 1e-8 * scale)" ||
+  fail "Free Spin on 2 ranks gives other reactions than serial"
 echo "rolling drag / mu N with Stick Slip: spin prescribed $bearing_prescribed, free spin $bearing_free"
 python3 -c "import sys; sys.exit(not (abs($bearing_free) < 0.05 and $bearing_prescribed < -0.9))" ||
   fail "a freely spinning disc drags (or the prescribed spin's slip over the contact arc is gone)"
