@@ -264,12 +264,8 @@ void RigidBodies::add_force(Scene& s, double time, double dt, double* f) {
       for (int i = b.begin; i < b.end; ++i) {
         const tool::Vec3 p{y[3 * i] - c[0], y[3 * i + 1] - c[1], y[3 * i + 2] - c[2]};
         const double ball = ball_[i];
-        if (tool::dot(p, p) > (t.bound + ball) * (t.bound + ball)) {
-          if (slip) slip[3 * i] = slip[3 * i + 1] = slip[3 * i + 2] = 0.0;
-          continue;
-        }
         tool::Vec3 n;
-        const double phi = distance(t, p, n) - ball;
+        const double phi = tool::dot(p, p) > (t.bound + ball) * (t.bound + ball) ? INFINITY : distance(t, p, n) - ball;
         if (!(phi < 0)) {
           if (slip) slip[3 * i] = slip[3 * i + 1] = slip[3 * i + 2] = 0.0;  // out of contact: no slip kept
           continue;

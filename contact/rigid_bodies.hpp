@@ -97,7 +97,7 @@ class RigidBodies {
     double inertia = 0, free_omega = 0;  // Free Spin: moment of inertia and the current rate
     tool::Vec3 rolling_normal{0, 0, 1};
     double stiffness = 0, friction = 0;
-    std::string slip_field;            // "<Tool>_Tangential_Slip" when friction > 0
+    std::string slip_field;            // "<Tool>_Tangential_Slip" with Stick Slip friction, else empty
     std::vector<char> touches;         // per mesh block
     double reaction[9] = {0};          // this rank's share at the last evaluation
     std::FILE* csv = nullptr;

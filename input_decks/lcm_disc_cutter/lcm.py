@@ -113,16 +113,16 @@ def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, mate
         subs["DAMAGE\n"] = "\n".join(lines)
     if disc_y == 0.0:  # the default Position Y (0): decks written before --phases stay byte-identical
         text = text.replace('      Position Y: "DISCY"\n', "")
-    if disc_friction != "Velocity":  # the default model's decks stay byte-identical
-        disc = "      Friction Coefficient: 0.2\n"
-        assert text.count(disc) == 1
-        text = text.replace(disc, disc + '      Friction Model: "%s"\n' % disc_friction)
+    # Options off by default add nothing, so decks written before them stay byte-identical.
+    def insert_after(text, line, addition):  # after the template's one `line`
+        assert text.count(line) == 1, line
+        return text.replace(line, line + addition)
+    if disc_friction != "Velocity":
+        text = insert_after(text, "      Friction Coefficient: 0.2\n", '      Friction Model: "%s"\n' % disc_friction)
     if disc_spin == "free":
-        rolling = "      Rolling: true\n"
-        assert text.count(rolling) == 1
-        text = text.replace(rolling, rolling + "      Free Spin: true\n      Moment of Inertia: %g\n" % DISC_INERTIA)
-    if damping > 0.0:  # absent by default: decks written before --numerical-damping stay byte-identical
-        text = text.replace("      Safety Factor: 0.7\n", "      Safety Factor: 0.7\n      Numerical Damping: %.6g\n" % damping)
+        text = insert_after(text, "      Rolling: true\n", "      Free Spin: true\n      Moment of Inertia: %g\n" % DISC_INERTIA)
+    if damping > 0.0:
+        text = insert_after(text, "      Safety Factor: 0.7\n", "      Numerical Damping: %.6g\n" % damping)
     if DAMAGE[damage] is None:
         text = text.replace("  Damage Models:\nDAMAGE", "").replace('      Damage Model: "Rock Failure"\n', "")
         del subs["DAMAGE\n"]
@@ -323,7 +323,7 @@ def main():
                         "(a penalty on the tangential slip bounded by mu N: rate-independent)")
     a.add_argument("--disc-spin", default="prescribed", choices=["prescribed", "free"],
                    help="prescribed: the disc spins at the no-slip rate (default); free: it turns on its bearing "
-                        "under the friction's moment (Free Spin, moment of inertia %g kg m^2)" % 2.0)
+                        "under the friction's moment (Free Spin, moment of inertia %g kg m^2)" % DISC_INERTIA)
     a.add_argument("--check", nargs=2, type=float, metavar=("LOW_KN", "HIGH_KN"),
                    help="exit 1 unless, at every penetration, every force sample is finite, the mean normal force "
                         "is within [LOW, HIGH] kN, the rolling/normal ratio within [0.02, 0.5] and the side "
