@@ -272,10 +272,63 @@ def combine(pen, runs):
                 phase_normals_kN=" ".join("%.1f" % m for m in normal_means))
 
 
+def run_motion(run):
+    """A run's disc path and steady window, read back from its deck (RUN/lcm.yaml): the disc
+    centre's start x0 and speed (Position X: "X0 + SPEED*t"), the block's length and where the
+    steady window ends, as a fraction of that length (0.75, or the --stop-at the run ended at)."""
+    with open(os.path.join(run, "lcm.yaml")) as f:
+        text = f.read()
+    x0, speed = (float(x) for x in re.search(r'Position X: "([-0-9.eE]+) *\+ *([0-9.eE+-]+)\*t"', text).groups())
+    lx = float(re.search(r"X Length: *([0-9.eE+-]+)", text).group(1))
+    final = float(re.search(r"Final Time: *([0-9.eE+-]+)", text).group(1))
+    return x0, speed, lx, min(0.75, (x0 + speed * final) / lx)
+
+
 def speed_of(folder, penetration):
-    """The rolling speed of a run, read back from its deck (Position X: "X0 + SPEED*t")."""
-    with open(os.path.join(folder, "p%g" % penetration, "lcm.yaml")) as f:
-        return float(re.search(r'Position X: "[^"]*\+ *([0-9.eE+-]+)\*t"', f.read()).group(1))
+    """The rolling speed of a sweep's run at this penetration."""
+    return run_motion(os.path.join(folder, "p%g" % penetration))[1]
+
+
+def speed_change(fast, slow):
+    """Pairs the runs of two sweeps (FAST/p<P>[-y<k>] with SLOW's folder of the same name, e.g. one
+    sweep at half the other's speed) over the steady window both cover (the shorter one's, when
+    one ran --stop-at). Per penetration: each phase's mean normal force at both speeds, the
+    lattice means (over the phases both have) with their batch-means standard errors (as
+    combine's), and the relative change of the normal and rolling forces from FAST to SLOW, the
+    normal's with its standard error (the two means' errors, independent, in quadrature)."""
+    def runs(folder):
+        return {name for name in os.listdir(folder) if re.fullmatch(r"p[0-9.]+(-y[0-9]+)?", name)
+                and os.path.exists(os.path.join(folder, name, "lcm_Disc.csv"))}
+    names = sorted(runs(fast) & runs(slow))
+    motion = {(f, n): run_motion(os.path.join(f, n)) for f in (fast, slow) for n in names}
+    end = min(m[3] for m in motion.values())
+    def window(folder, name):
+        x0, speed, lx, _ = motion[(folder, name)]
+        with open(os.path.join(folder, name, "lcm_Disc.csv")) as f:
+            rows = list(csv.DictReader(f))
+        t = [float(r["time"]) for r in rows[-2:]]
+        if len(t) < 2 or x0 + speed * (t[1] + 1.5 * (t[1] - t[0])) < end * lx:  # within an output interval
+            raise ValueError("%s: the force history ends before the disc centre reaches %.2f of the block's length "
+                             "(a run still going?)" % (os.path.join(folder, name), end))
+        s = steady(rows, x0, None, speed, lx, end)
+        return [float(r["normal"]) / 1000 for r in s], [float(r["rolling"]) / 1000 for r in s]
+    out = []
+    for pen in sorted({float(n[1:].split("-y")[0]) for n in names}):
+        phases = [n for n in names if float(n[1:].split("-y")[0]) == pen]
+        sides = {}
+        for folder in (fast, slow):
+            w = [window(folder, n) for n in phases]
+            sides[folder] = dict(
+                speed=motion[(folder, phases[0])][1], phase_normals=[stats(normal)[0] for normal, _ in w],
+                normal=sum(stats(normal)[0] for normal, _ in w) / len(w),
+                rolling=sum(stats(rolling)[0] for _, rolling in w) / len(w),
+                se=standard_error([m for normal, _ in w for m in batch_means(normal)]))
+        f, s = sides[fast], sides[slow]
+        ratio = s["normal"] / f["normal"]
+        out.append(dict(penetration_mm=pen, end=end, phases=[0 if "-y" not in n else int(n.split("-y")[1]) for n in phases],
+                        fast=f, slow=s, normal_change=ratio - 1.0, rolling_change=s["rolling"] / f["rolling"] - 1.0,
+                        normal_change_se=ratio * math.hypot(f["se"] / f["normal"], s["se"] / s["normal"])))
+    return out
 
 
 def read_sweep(folder):

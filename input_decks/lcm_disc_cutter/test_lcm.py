@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Tests of lcm.py's sweep machinery: the statistics of the steady window (batch-means standard
-error, the phases' combination, the weighted trend) against hand-computed values, the lattice
+error, the phases' combination, the weighted trend, two sweeps' speed change) against
+hand-computed values, the lattice
 phase's deck, the finished-run test behind --reuse, and (with KERF set to the kerf binary) a tiny
 sweep at two phases on two jobs that --reuse then takes back without running kerf again.
 
@@ -127,6 +128,77 @@ class Decks(unittest.TestCase):
             history(final)
             self.assertIsNone(lcm.finished(run, text.replace("0.03", "0.04"), final))  # another deck
             self.assertIsNotNone(lcm.finished(run, "# another comment\n" + text, final))  # comments do not run
+
+
+class SpeedChange(unittest.TestCase):
+    """compare.py --speed-change on two made-up sweeps: FAST at 5 m/s over the whole cut, SLOW at
+    2.5 m/s stopped half way (--stop-at 0.5), two lattice phases each."""
+    ARGS = ("narrow-coarse", 7, "tension-compression", "fixed", 0.03, "pals-keep", 1.0)
+
+    def sweep(self, root, speed, stop_at, normal_of_phase):
+        """A sweep folder whose runs' normal force is normal_of_phase[k](disc centre x) kN."""
+        for k, normal_of in enumerate(normal_of_phase):
+            text, x0, travel = lcm.deck(self.ARGS[0], self.ARGS[1], speed, *self.ARGS[2:], stop_at=stop_at)
+            run = lcm.run_folder(root, 7, k)
+            os.makedirs(run)
+            with open(os.path.join(run, "lcm.yaml"), "w") as f:
+                f.write(text)
+            with open(os.path.join(run, "lcm_Disc.csv"), "w") as f:
+                f.write("time,normal,rolling,side\n")
+                for j in range(401):
+                    t = travel / speed * j / 400
+                    fn = normal_of(x0 + speed * t)
+                    f.write("%r,%r,%r,0\n" % (t, 1000.0 * fn, 100.0 * fn))
+
+    def setUp(self):
+        self.root = tempfile.mkdtemp()
+        self.fast, self.slow = os.path.join(self.root, "fast"), os.path.join(self.root, "slow")
+        # FAST's phase 0 drops to 100 kN after x = 0.1 m, where SLOW's window (0.05-0.10 m) ends:
+        # only the common window may count.
+        self.sweep(self.fast, 5.0, None, [lambda x: 200.0 if x <= 0.1 else 100.0, lambda x: 100.0])
+        self.sweep(self.slow, 2.5, 0.5, [lambda x: 180.0, lambda x: 110.0])
+
+    def tearDown(self):
+        shutil.rmtree(self.root)
+
+    def test_pairs_the_phases_over_the_common_window(self):
+        (r,) = lcm.speed_change(self.fast, self.slow)
+        self.assertEqual(r["penetration_mm"], 7.0)
+        self.assertAlmostEqual(r["end"], 0.5, places=9)
+        self.assertEqual(r["phases"], [0, 1])
+        self.assertEqual((r["fast"]["speed"], r["slow"]["speed"]), (5.0, 2.5))
+        for got, want in zip(r["fast"]["phase_normals"] + r["slow"]["phase_normals"], [200, 100, 180, 110]):
+            self.assertAlmostEqual(got, want, places=9)
+        self.assertAlmostEqual(r["fast"]["normal"], 150.0, places=9)
+        self.assertAlmostEqual(r["slow"]["normal"], 145.0, places=9)
+        self.assertAlmostEqual(r["normal_change"], -1.0 / 30.0, places=9)
+        self.assertAlmostEqual(r["rolling_change"], -1.0 / 30.0, places=9)
+        # Each side's 16 batch means, 8 at each phase's value: std (difference / 2) sqrt(16/15), over 4.
+        se_fast, se_slow = 50.0 * math.sqrt(16.0 / 15.0) / 4.0, 35.0 * math.sqrt(16.0 / 15.0) / 4.0
+        self.assertAlmostEqual(r["fast"]["se"], se_fast, places=9)
+        self.assertAlmostEqual(r["slow"]["se"], se_slow, places=9)
+        self.assertAlmostEqual(r["normal_change_se"], (145.0 / 150.0) * math.hypot(se_fast / 150.0, se_slow / 145.0),
+                               places=9)
+
+    def test_a_run_short_of_the_window_is_refused(self):
+        path = os.path.join(self.slow, "p7-y1", "lcm_Disc.csv")
+        with open(path) as f:
+            rows = f.read().splitlines()
+        with open(path, "w") as f:
+            f.write("\n".join(rows[:200]) + "\n")  # stopped before the window's end
+        with self.assertRaisesRegex(ValueError, "p7-y1: the force history ends before"):
+            lcm.speed_change(self.fast, self.slow)
+
+    def test_the_command_checks_the_change(self):
+        cmd = [sys.executable, os.path.join(HERE, "compare.py"), "--speed-change", self.fast, self.slow, "--within"]
+        strict = subprocess.run(cmd + ["3"], capture_output=True, text=True)
+        self.assertEqual(strict.returncode, 1, strict.stderr)
+        self.assertIn("phase 0: normal 200.0 -> 180.0 kN (-10.0 %)", strict.stdout)
+        self.assertIn("-3.3 +-", strict.stdout)
+        self.assertIn("FAIL", strict.stdout)
+        loose = subprocess.run(cmd + ["5"], capture_output=True, text=True)
+        self.assertEqual(loose.returncode, 0, loose.stderr)
+        self.assertIn("PASS", loose.stdout)
 
 
 @unittest.skipUnless(os.environ.get("KERF"), "KERF (the kerf binary) not set")
