@@ -10,8 +10,8 @@
 // to the tool surface, capped at rho |w| / dt, the force that stops it within one step (without the
 // cap an explicit step overshoots and the sliding direction flips every step). Below
 // |w| = mu N dt / rho (several m/s for rock under a disc cutter) the cap binds and the friction is a
-// viscosity rho / dt: it scales with the sliding speed, so it is rate-dependent (the LCM scene's
-// forces fall with the cutting speed through it).
+// viscosity rho / dt: it scales with the sliding speed, so it is rate-dependent where it binds
+// (under the LCM scene's disc it hardly does: input_decks/lcm_disc_cutter/README.md).
 // Friction Model "Stick Slip": a penalty on the tangential slip with a Coulomb bound (explicit
 // codes' penalty friction, Cundall & Strack's): each point in contact carries its elastic slip g (a
 // history field, `<Tool>_Tangential_Slip`), kept on the current tangent plane and advanced by

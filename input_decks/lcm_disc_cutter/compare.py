@@ -23,8 +23,9 @@ def report_speed_change(fast, slow, within):
         print("p = %g mm, %g -> %g m/s, window 0.25-%.2f lx:" % (r["penetration_mm"], f["speed"], s["speed"], r["end"]))
         for k, a, b in zip(r["phases"], f["phase_normals"], s["phase_normals"]):
             print("  phase %d: normal %.1f -> %.1f kN (%+.1f %%)" % (k, a, b, 100.0 * (b / a - 1.0)))
+        label = "mean of %d phases" % len(r["phases"]) if len(r["phases"]) > 1 else "one phase"
         print("  %s: normal %.1f +- %.1f -> %.1f +- %.1f kN: %+.1f +- %.1f %%; rolling %.2f -> %.2f kN: %+.1f %%"
-              % ("mean of %d phases" % len(r["phases"]) if len(r["phases"]) > 1 else "one phase", f["normal"], f["se"], s["normal"], s["se"], 100.0 * r["normal_change"],
+              % (label, f["normal"], f["se"], s["normal"], s["se"], 100.0 * r["normal_change"],
                  100.0 * r["normal_change_se"], f["rolling"], s["rolling"], 100.0 * r["rolling_change"]))
         if within is not None:
             passed = abs(100.0 * r["normal_change"]) <= within

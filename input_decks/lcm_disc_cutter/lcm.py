@@ -201,9 +201,15 @@ def finished(run, text, final):
             return None
     with open(csv_path) as f:
         rows = list(csv.DictReader(f))
-    if len(rows) < 2 or float(rows[-1]["time"]) < final - 1.5 * (float(rows[-1]["time"]) - float(rows[-2]["time"])):
-        return None
-    return rows
+    return rows if reaches(rows, final) else None
+
+
+def reaches(rows, t_end):
+    """Whether a force history reaches time t_end, to within one output interval (its last)."""
+    if len(rows) < 2:
+        return False
+    last, before = float(rows[-1]["time"]), float(rows[-2]["time"])
+    return last >= t_end - 1.5 * (last - before)
 
 
 def say(line):
@@ -296,36 +302,40 @@ def speed_change(fast, slow):
     lattice means (over the phases both have) with their batch-means standard errors (as
     combine's), and the relative change of the normal and rolling forces from FAST to SLOW, the
     normal's with its standard error (the two means' errors, independent, in quadrature)."""
-    def runs(folder):
-        return {name for name in os.listdir(folder) if re.fullmatch(r"p[0-9.]+(-y[0-9]+)?", name)
-                and os.path.exists(os.path.join(folder, name, "lcm_Disc.csv"))}
-    names = sorted(runs(fast) & runs(slow))
-    motion = {(f, n): run_motion(os.path.join(f, n)) for f in (fast, slow) for n in names}
+    def runs(folder):  # run folder name -> (penetration, phase), as run_folder names them
+        found = {}
+        for name in os.listdir(folder):
+            m = re.fullmatch(r"p([0-9.]+)(?:-y([0-9]+))?", name)
+            if m and os.path.exists(os.path.join(folder, name, "lcm_Disc.csv")):
+                found[name] = (float(m.group(1)), int(m.group(2) or 0))
+        return found
+    both = runs(fast)
+    both = {name: key for name, key in runs(slow).items() if name in both}
+    motion = {(f, n): run_motion(os.path.join(f, n)) for f in (fast, slow) for n in both}
     end = min(m[3] for m in motion.values())
     def window(folder, name):
         x0, speed, lx, _ = motion[(folder, name)]
         with open(os.path.join(folder, name, "lcm_Disc.csv")) as f:
             rows = list(csv.DictReader(f))
-        t = [float(r["time"]) for r in rows[-2:]]
-        if len(t) < 2 or x0 + speed * (t[1] + 1.5 * (t[1] - t[0])) < end * lx:  # within an output interval
+        if not reaches(rows, (end * lx - x0) / speed):
             raise ValueError("%s: the force history ends before the disc centre reaches %.2f of the block's length "
                              "(a run still going?)" % (os.path.join(folder, name), end))
         s = steady(rows, x0, None, speed, lx, end)
         return [float(r["normal"]) / 1000 for r in s], [float(r["rolling"]) / 1000 for r in s]
     out = []
-    for pen in sorted({float(n[1:].split("-y")[0]) for n in names}):
-        phases = [n for n in names if float(n[1:].split("-y")[0]) == pen]
+    for pen in sorted({p for p, _ in both.values()}):
+        names = sorted((k, name) for name, (p, k) in both.items() if p == pen)
         sides = {}
         for folder in (fast, slow):
-            w = [window(folder, n) for n in phases]
+            w = [window(folder, name) for _, name in names]
             sides[folder] = dict(
-                speed=motion[(folder, phases[0])][1], phase_normals=[stats(normal)[0] for normal, _ in w],
+                speed=motion[(folder, names[0][1])][1], phase_normals=[stats(normal)[0] for normal, _ in w],
                 normal=sum(stats(normal)[0] for normal, _ in w) / len(w),
                 rolling=sum(stats(rolling)[0] for _, rolling in w) / len(w),
                 se=standard_error([m for normal, _ in w for m in batch_means(normal)]))
         f, s = sides[fast], sides[slow]
         ratio = s["normal"] / f["normal"]
-        out.append(dict(penetration_mm=pen, end=end, phases=[0 if "-y" not in n else int(n.split("-y")[1]) for n in phases],
+        out.append(dict(penetration_mm=pen, end=end, phases=[k for k, _ in names],
                         fast=f, slow=s, normal_change=ratio - 1.0, rolling_change=s["rolling"] / f["rolling"] - 1.0,
                         normal_change_se=ratio * math.hypot(f["se"] / f["normal"], s["se"] / s["normal"])))
     return out
