@@ -70,6 +70,11 @@ ComponentSpec RigidBodies::tool_spec() {
                        "(a viscosity below a few m/s: rate-dependent); Stick Slip: a penalty on the tangential slip "
                        "bounded by mu N (rate-independent)",
                        {"Velocity", "Stick Slip"})
+      .optional_double("Elastic Slip", 0.0, "m",
+                       "Stick Slip: the tangential slip at which a stuck point's friction reaches mu N (the tangential "
+                       "stiffness is mu N over it, at most the Penalty Stiffness; 0: the Penalty Stiffness, an elastic "
+                       "slip of mu times the penetration)",
+                       0.0)
       .optional_int("Output Frequency", 0,
                     "write a row of the tool's CSV every this many steps (0: with every Exodus record)", 0);
 }
@@ -157,7 +162,12 @@ RigidBodies::RigidBodies(Teuchos::ParameterList& list, const std::string& path, 
                                                              ": Free Spin needs the tool's moment of inertia about its axis (> 0, kg m^2)");
     t.stiffness = get_double(l, "Penalty Stiffness", p);
     t.friction = get_double(l, "Friction Coefficient", p);
-    if (t.friction > 0 && get_string(l, "Friction Model", p) == "Stick Slip") {
+    const bool stick_slip = get_string(l, "Friction Model", p) == "Stick Slip";
+    t.elastic_slip = get_double(l, "Elastic Slip", p);
+    if (t.elastic_slip != 0 && !stick_slip)
+      throw DeckError(join_path(p, "Elastic Slip"), "value " + format_number(t.elastic_slip) +
+                                                        ": an elastic slip belongs to Friction Model \"Stick Slip\"");
+    if (t.friction > 0 && stick_slip) {
       t.slip_field = t.name + "_Tangential_Slip";
       for (char& ch : t.slip_field)
         if (ch == ' ') ch = '_';
@@ -282,9 +292,12 @@ void RigidBodies::add_force(Scene& s, double time, double dt, double* f) {
             double* gi = slip + 3 * i;
             tool::Vec3 g{gi[0], gi[1], gi[2]};
             g = tool::add(tool::sub(g, tool::scale(n, tool::dot(g, n))), tool::scale(rel, dt));
-            const double trial = t.stiffness * tool::norm(g);
+            // Tangential stiffness: mu N over the Elastic Slip, never above the normal penalty's
+            // (which keeps the penalty time step valid).
+            const double kt = t.elastic_slip > 0 ? std::min(t.stiffness, bound / t.elastic_slip) : t.stiffness;
+            const double trial = kt * tool::norm(g);
             if (trial > bound) g = tool::scale(g, bound / trial);
-            fi = tool::sub(fi, tool::scale(g, t.stiffness));
+            fi = tool::sub(fi, tool::scale(g, kt));
             gi[0] = g[0], gi[1] = g[1], gi[2] = g[2];
           } else {  // Velocity: Coulomb against w, capped at the force that stops w within one step
             const double w = tool::norm(rel);

@@ -18,6 +18,10 @@
 // g += w dt; the friction is -k g while k |g| <= mu k |phi| (stick), and mu k |phi| along -g once
 // it would exceed that, g shrunk to the bound (slip). It depends on how far a point has slid, not
 // how fast: a sliding contact drags with mu N at any speed and a stuck one holds without creeping.
+// Its tangential stiffness is the normal penalty k unless `Elastic Slip` gamma is given (Abaqus's
+// "maximum elastic slip"): then mu k |phi| / gamma, at most k, so a point slides once it has
+// slipped gamma. The penalty's own elastic slip, mu |phi|, is microns: point-scale vibration of
+// rock under a disc then sets the friction's direction (input_decks/lcm_disc_cutter/README.md).
 // A point leaving the contact forgets its slip. Without a time step (a static evaluation) both
 // are mu N against w. The tool's reaction is  F = -sum_i f_i V_i,  M = -sum_i (y_i - c) x f_i V_i.
 // Motion: the reference point c(t) follows expressions of t; axisymmetric tools may spin about
@@ -97,6 +101,7 @@ class RigidBodies {
     double inertia = 0, free_omega = 0;  // Free Spin: moment of inertia and the current rate
     tool::Vec3 rolling_normal{0, 0, 1};
     double stiffness = 0, friction = 0;
+    double elastic_slip = 0;           // Stick Slip: slip at which a stuck point's friction reaches mu N (0: mu |phi|)
     std::string slip_field;            // "<Tool>_Tangential_Slip" with Stick Slip friction, else empty
     std::vector<char> touches;         // per mesh block
     double reaction[9] = {0};          // this rank's share at the last evaluation

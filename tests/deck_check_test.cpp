@@ -97,6 +97,14 @@ const DeckCase kYamlCases[] = {
     {"MisspelledRestartParameter", "  Materials:\n", "  Restart:\n    Interval Step: 5\n  Materials:\n",
      "Restart/Interval Step", "did you mean 'Interval Steps'?"},
     {"KeepNoCheckpoint", "  Materials:\n", "  Restart:\n    Keep: 0\n  Materials:\n", "Restart/Keep", "out of range"},
+    {"ElasticSlipWithoutStickSlip", "  Materials:\n",
+     "  Rigid Bodies:\n    Disc:\n      Shape: \"Sphere\"\n      Diameter: 0.5\n      Penalty Stiffness: 1.0e13\n"
+     "      Friction Coefficient: 0.2\n      Elastic Slip: 0.001\n  Materials:\n",
+     "Rigid Bodies/Disc/Elastic Slip", "an elastic slip belongs to Friction Model \"Stick Slip\""},
+    {"NegativeElasticSlip", "  Materials:\n",
+     "  Rigid Bodies:\n    Disc:\n      Shape: \"Sphere\"\n      Diameter: 0.5\n      Penalty Stiffness: 1.0e13\n"
+     "      Friction Coefficient: 0.2\n      Friction Model: \"Stick Slip\"\n      Elastic Slip: -0.001\n  Materials:\n",
+     "Rigid Bodies/Disc/Elastic Slip", "out of range"},
     {"RestartNotABool", "  Materials:\n", "  Restart: \"sometimes\"\n  Materials:\n", "Restart",
      "expected true/false (Peridigm's switch) or a list"},
 };

@@ -75,14 +75,15 @@ MATERIALS = {"lps": 'Material Model: "Elastic"', "pals": 'Material Model: "Pals"
 
 def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, material="lps", contact_radius=0.6,
          disc_y=0.0, stop_at=None, damping=0.0, disc_friction="Velocity",
-         disc_spin="prescribed"):
+         disc_spin="prescribed", elastic_slip=0.0):
     """The deck's text, the disc centre's start x and its travel. disc_y (m) moves the disc's line of
     cut across the block: 0 is midway between two rows of points (an even number of rows). stop_at
     (a fraction of the block's length) ends the run when the disc centre gets there, instead of
     after the disc has left the block. damping > 0 writes the Verlet solver's Numerical Damping
     (the fraction of every point's velocity removed per step). disc_friction is the disc's Friction
     Model (contact/rigid_bodies.hpp); disc_spin "free" lets it turn on its bearing (Free Spin) instead
-    of prescribing the no-slip rate."""
+    of prescribing the no-slip rate. elastic_slip > 0 (a fraction of dx) writes Stick Slip's Elastic
+    Slip on the disc."""
     v = VARIANTS[variant]
     dx = v["dx"]
     horizon = 3.2 * dx  # the paper's delta / dx (16 mm / 5 mm), kept at every spacing
@@ -119,6 +120,9 @@ def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, mate
         return text.replace(line, line + addition)
     if disc_friction != "Velocity":
         text = insert_after(text, "      Friction Coefficient: 0.2\n", '      Friction Model: "%s"\n' % disc_friction)
+    if elastic_slip > 0.0:
+        assert disc_friction == "Stick Slip"
+        text = insert_after(text, '      Friction Model: "Stick Slip"\n', "      Elastic Slip: %.6g\n" % (elastic_slip * dx))
     if disc_spin == "free":
         text = insert_after(text, "      Rolling: true\n", "      Free Spin: true\n      Moment of Inertia: %g\n" % DISC_INERTIA)
     if damping > 0.0:
@@ -227,7 +231,8 @@ def run_one(args, pen, phase):
     text, x0, travel = deck(args.variant, pen, args.speed, args.damage, args.stretch_scaling, args.compressive_stretch,
                             args.material, args.contact_radius, disc_y=phase * v["dx"] / args.phases,
                             stop_at=args.stop_at, damping=args.numerical_damping,
-                            disc_friction=args.disc_friction, disc_spin=args.disc_spin)
+                            disc_friction=args.disc_friction, disc_spin=args.disc_spin,
+                            elastic_slip=args.elastic_slip)
     wall_path = os.path.join(run, "wall_s.txt")  # the run's wall time, kept for a reused run's sweep row
     rows = finished(run, text, travel / args.speed) if args.reuse else None
     if rows is not None:
@@ -384,6 +389,9 @@ def main():
     a.add_argument("--disc-friction", default="Velocity", choices=["Velocity", "Stick Slip"],
                    help="the disc's Friction Model: Velocity (default; rate-dependent at slow sliding) or Stick Slip "
                         "(a penalty on the tangential slip bounded by mu N: rate-independent)")
+    a.add_argument("--elastic-slip", type=float, default=0.0, metavar="FRACTION",
+                   help="with --disc-friction \"Stick Slip\": the slip at which a stuck point's friction reaches "
+                        "mu N, as a fraction of dx (default 0: the penalty stiffness's own, mu times the penetration)")
     a.add_argument("--disc-spin", default="prescribed", choices=["prescribed", "free"],
                    help="prescribed: the disc spins at the no-slip rate (default); free: it turns on its bearing "
                         "under the friction's moment (Free Spin, moment of inertia %g kg m^2)" % DISC_INERTIA)
@@ -399,6 +407,9 @@ def main():
         a.error("--jobs and --phases must be at least 1")
     if not 0.0 <= args.numerical_damping < 1.0:
         a.error("--numerical-damping %g: expected a fraction of the velocity per step in [0, 1)" % args.numerical_damping)
+    if args.elastic_slip < 0.0 or (args.elastic_slip > 0.0 and args.disc_friction != "Stick Slip"):
+        a.error("--elastic-slip %g: expected a fraction of dx >= 0, and only with --disc-friction \"Stick Slip\""
+                % args.elastic_slip)
     if args.stop_at is not None and not 0.25 < args.stop_at <= 0.75:
         a.error("--stop-at %g: expected a fraction of the block's length in (0.25, 0.75]" % args.stop_at)
     args.out = args.out or os.path.join(HERE, "results", args.variant)

@@ -96,6 +96,17 @@ class Decks(unittest.TestCase):
         self.assertEqual([l for l in free if l not in plain], ["      Free Spin: true", "      Moment of Inertia: 2"])
         self.assertEqual(free.index("      Free Spin: true"), free.index("      Rolling: true") + 1)
 
+    def test_elastic_slip_is_a_fraction_of_dx_after_the_disc_friction_model(self):
+        statements = lambda text: [l for l in text.splitlines() if not l.startswith("#")]
+        stick = statements(lcm.deck(*self.ARGS, disc_friction="Stick Slip")[0])
+        slip = statements(lcm.deck(*self.ARGS, disc_friction="Stick Slip", elastic_slip=0.05)[0])
+        self.assertEqual([l for l in slip if l not in stick], ["      Elastic Slip: 0.00025"])  # 0.05 x 5 mm
+        self.assertEqual(slip.index("      Elastic Slip: 0.00025"), slip.index('      Friction Model: "Stick Slip"') + 1)
+        r = subprocess.run([sys.executable, os.path.join(HERE, "lcm.py"), "--variant", "tiny", "--elastic-slip", "0.05",
+                            "--out", tempfile.mkdtemp()], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("only with --disc-friction", r.stderr)
+
     def test_stop_at_ends_the_run_with_the_disc_centre_there(self):
         text, x0, travel = lcm.deck(*self.ARGS, stop_at=0.5)
         self.assertAlmostEqual(x0 + travel, 0.5 * lcm.VARIANTS["narrow-full"]["lx"], places=12)

@@ -17,6 +17,10 @@
 #     the same disc with its spin prescribed at the no-slip rate slips over its sunk-in contact arc
 #     and is pushed on with nearly the full mu N (below -0.9 mu N).
 #  3. the reactions are also Exodus global variables (Disc_Normal_Force, ...).
+#  4b. Stick Slip's Elastic Slip: the two resting points pulled along x by half their Coulomb
+#     bound (0.5 mu rho g, ramped in over 5 ms while the contact settles) and damped to rest stick at a tangential offset of half the Elastic
+#     Slip gamma (the tangential spring mu N / gamma holds 0.5 mu N there: 1 %); without it (the
+#     Penalty Stiffness as the tangential one) at 0.5 mu phi, phi = rho g / k the penetration.
 #  4. a tool's own Output Frequency: resting.yaml with Exodus records every 100 steps and the
 #     floor's CSV every 7 steps writes exactly every 7th row of the every-step run's CSV.
 # usage: run_tools.sh KERF MPIEXEC WORKDIR
@@ -51,6 +55,31 @@ sampled = open('sampled/resting_Floor.csv').read().splitlines()
 want = every[:1] + every[1::7]
 print('sampled CSV: %d rows (every-step run: %d)' % (len(sampled) - 1, len(every) - 1))
 sys.exit(sampled != want or len(want) < 10)" || fail "the floor's Output Frequency 7 does not write every 7th step"
+
+for gamma in 1.0e-5 0; do
+  d=elastic_slip_$gamma && mkdir -p $d && cp two_points.txt $d/
+  extra='      Friction Coefficient: 0.3\n      Friction Model: "Stick Slip"'
+  [ $gamma = 0 ] || extra="$extra\n      Elastic Slip: $gamma"
+  sed -e "s/^      Penalty Stiffness: 1.0e13$/      Penalty Stiffness: 1.0e13\n$extra/" \
+      -e 's/^      Safety Factor: 0.1$/      Safety Factor: 0.1\n      Numerical Damping: 0.01/' \
+      -e 's/^  Solver:$/    Pull:\n      Type: "Body Force"\n      Block: "block_1"\n      Coordinate: "x"\n      Value: "0.5*0.3*7800.0*9810.0*min(1, 200*t)"\n  Solver:/' \
+      resting.yaml > $d/resting.yaml
+  grep -q "Numerical Damping" $d/resting.yaml && grep -q "Pull:" $d/resting.yaml || fail "could not write the $d deck"
+  (cd $d && "$kerf" resting.yaml --quiet) || fail "$d run"
+done
+grep -q "Elastic Slip: 1.0e-5" elastic_slip_1.0e-5/resting.yaml || fail "could not write the Elastic Slip deck"
+if command -v ncdump > /dev/null; then
+  python3 -c "
+import sys
+sys.path.insert(0, '$here/../kerf_diff')
+from independent_check import read
+phi = 7800.0 * 9810.0 / 1.0e13
+for path, want in (('elastic_slip_1.0e-5/resting.e', 0.5e-5), ('elastic_slip_0/resting.e', 0.5 * 0.3 * phi)):
+    ux = read(path)['DisplacementX'][-1]
+    print('stuck under half the Coulomb bound (%s): offsets %s m, expected %.4e' % (path.split('/')[0], ' '.join('%.4e' % u for u in ux.values()), want))
+    if max(abs(u / want - 1) for u in ux.values()) > 0.01: sys.exit(1)" ||
+    fail "a stuck point's offset is not half the Elastic Slip (or 0.5 mu phi without it)"
+fi
 
 for mode in roll slide slide_np2; do
   mkdir -p $mode
