@@ -75,7 +75,7 @@ MATERIALS = {"lps": 'Material Model: "Elastic"', "pals": 'Material Model: "Pals"
 
 def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, material="lps", contact_radius=0.6,
          disc_y=0.0, stop_at=None, damping=0.0, disc_friction="Velocity",
-         disc_spin="prescribed", elastic_slip=0.0):
+         disc_spin="prescribed", elastic_slip=0.0, safety_factor=0.7):
     """The deck's text, the disc centre's start x and its travel. disc_y (m) moves the disc's line of
     cut across the block: 0 is midway between two rows of points (an even number of rows). stop_at
     (a fraction of the block's length) ends the run when the disc centre gets there, instead of
@@ -83,7 +83,8 @@ def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, mate
     (the fraction of every point's velocity removed per step). disc_friction is the disc's Friction
     Model (contact/rigid_bodies.hpp); disc_spin "free" lets it turn on its bearing (Free Spin) instead
     of prescribing the no-slip rate. elastic_slip > 0 (a fraction of dx) writes Stick Slip's Elastic
-    Slip on the disc."""
+    Slip on the disc. safety_factor is the Verlet solver's (the template's 0.7 by default): a
+    slightly different step gives another draw of a chaotic run (README, "one draw of a spread")."""
     v = VARIANTS[variant]
     dx = v["dx"]
     horizon = 3.2 * dx  # the paper's delta / dx (16 mm / 5 mm), kept at every spacing
@@ -127,6 +128,9 @@ def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, mate
         text = insert_after(text, "      Rolling: true\n", "      Free Spin: true\n      Moment of Inertia: %g\n" % DISC_INERTIA)
     if damping > 0.0:
         text = insert_after(text, "      Safety Factor: 0.7\n", "      Numerical Damping: %.6g\n" % damping)
+    if safety_factor != 0.7:
+        assert text.count("      Safety Factor: 0.7\n") == 1
+        text = text.replace("      Safety Factor: 0.7\n", "      Safety Factor: %.6g\n" % safety_factor)
     if DAMAGE[damage] is None:
         text = text.replace("  Damage Models:\nDAMAGE", "").replace('      Damage Model: "Rock Failure"\n', "")
         del subs["DAMAGE\n"]
@@ -232,7 +236,7 @@ def run_one(args, pen, phase):
                             args.material, args.contact_radius, disc_y=phase * v["dx"] / args.phases,
                             stop_at=args.stop_at, damping=args.numerical_damping,
                             disc_friction=args.disc_friction, disc_spin=args.disc_spin,
-                            elastic_slip=args.elastic_slip)
+                            elastic_slip=args.elastic_slip, safety_factor=args.safety_factor)
     wall_path = os.path.join(run, "wall_s.txt")  # the run's wall time, kept for a reused run's sweep row
     rows = finished(run, text, travel / args.speed) if args.reuse else None
     if rows is not None:
@@ -392,6 +396,9 @@ def main():
     a.add_argument("--elastic-slip", type=float, default=0.0, metavar="FRACTION",
                    help="with --disc-friction \"Stick Slip\": the slip at which a stuck point's friction reaches "
                         "mu N, as a fraction of dx (default 0: the penalty stiffness's own, mu times the penetration)")
+    a.add_argument("--safety-factor", type=float, default=0.7, metavar="SF",
+                   help="the Verlet solver's Safety Factor (default 0.7); a slightly different one (0.69) gives another "
+                        "draw of a run whose force is chaotic, for an ensemble")
     a.add_argument("--disc-spin", default="prescribed", choices=["prescribed", "free"],
                    help="prescribed: the disc spins at the no-slip rate (default); free: it turns on its bearing "
                         "under the friction's moment (Free Spin, moment of inertia %g kg m^2)" % DISC_INERTIA)
@@ -410,6 +417,8 @@ def main():
     if args.elastic_slip < 0.0 or (args.elastic_slip > 0.0 and args.disc_friction != "Stick Slip"):
         a.error("--elastic-slip %g: expected a fraction of dx >= 0, and only with --disc-friction \"Stick Slip\""
                 % args.elastic_slip)
+    if not 0.0 < args.safety_factor <= 1.0:
+        a.error("--safety-factor %g: expected a fraction of the stable step in (0, 1]" % args.safety_factor)
     if args.stop_at is not None and not 0.25 < args.stop_at <= 0.75:
         a.error("--stop-at %g: expected a fraction of the block's length in (0.25, 0.75]" % args.stop_at)
     args.out = args.out or os.path.join(HERE, "results", args.variant)

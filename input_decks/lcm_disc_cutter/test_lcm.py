@@ -107,6 +107,16 @@ class Decks(unittest.TestCase):
         self.assertEqual(r.returncode, 2)
         self.assertIn("only with --disc-friction", r.stderr)
 
+    def test_safety_factor_replaces_only_the_solver_line(self):
+        statements = lambda text: [l for l in text.splitlines() if not l.startswith("#")]
+        plain = statements(lcm.deck(*self.ARGS)[0])
+        other = statements(lcm.deck(*self.ARGS, safety_factor=0.69)[0])
+        self.assertEqual([l for l in other if l not in plain], ["      Safety Factor: 0.69"])
+        self.assertEqual([l for l in plain if l not in other], ["      Safety Factor: 0.7"])
+        # with damping too, the damping line still follows the solver's Safety Factor line
+        both = statements(lcm.deck(*self.ARGS, damping=0.005, safety_factor=0.69)[0])
+        self.assertEqual(both.index("      Numerical Damping: 0.005"), both.index("      Safety Factor: 0.69") + 1)
+
     def test_stop_at_ends_the_run_with_the_disc_centre_there(self):
         text, x0, travel = lcm.deck(*self.ARGS, stop_at=0.5)
         self.assertAlmostEqual(x0 + travel, 0.5 * lcm.VARIANTS["narrow-full"]["lx"], places=12)
