@@ -116,21 +116,21 @@ def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, mate
     if disc_y == 0.0:  # the default Position Y (0): decks written before --phases stay byte-identical
         text = text.replace('      Position Y: "DISCY"\n', "")
     # Options off by default add nothing, so decks written before them stay byte-identical.
-    def insert_after(text, line, addition):  # after the template's one `line`
+    def replace_line(text, line, by):  # the template's one `line`
         assert text.count(line) == 1, line
-        return text.replace(line, line + addition)
+        return text.replace(line, by)
+    def insert_after(text, line, addition):
+        return replace_line(text, line, line + addition)
     if disc_friction != "Velocity":
         text = insert_after(text, "      Friction Coefficient: 0.2\n", '      Friction Model: "%s"\n' % disc_friction)
-    if elastic_slip > 0.0:
-        assert disc_friction == "Stick Slip"
+    if elastic_slip > 0.0:  # after the disc's Stick Slip line (there is none without it)
         text = insert_after(text, '      Friction Model: "Stick Slip"\n', "      Elastic Slip: %.6g\n" % (elastic_slip * dx))
     if disc_spin == "free":
         text = insert_after(text, "      Rolling: true\n", "      Free Spin: true\n      Moment of Inertia: %g\n" % DISC_INERTIA)
     if damping > 0.0:
         text = insert_after(text, "      Safety Factor: 0.7\n", "      Numerical Damping: %.6g\n" % damping)
     if safety_factor != 0.7:
-        assert text.count("      Safety Factor: 0.7\n") == 1
-        text = text.replace("      Safety Factor: 0.7\n", "      Safety Factor: %.6g\n" % safety_factor)
+        text = replace_line(text, "      Safety Factor: 0.7\n", "      Safety Factor: %.6g\n" % safety_factor)
     if DAMAGE[damage] is None:
         text = text.replace("  Damage Models:\nDAMAGE", "").replace('      Damage Model: "Rock Failure"\n', "")
         del subs["DAMAGE\n"]

@@ -17,12 +17,13 @@
 #     the same disc with its spin prescribed at the no-slip rate slips over its sunk-in contact arc
 #     and is pushed on with nearly the full mu N (below -0.9 mu N).
 #  3. the reactions are also Exodus global variables (Disc_Normal_Force, ...).
-#  4b. Stick Slip's Elastic Slip: the two resting points pulled along x by half their Coulomb
-#     bound (0.5 mu rho g, ramped in over 5 ms while the contact settles) and damped to rest stick at a tangential offset of half the Elastic
-#     Slip gamma (the tangential spring mu N / gamma holds 0.5 mu N there: 1 %); without it (the
-#     Penalty Stiffness as the tangential one) at 0.5 mu phi, phi = rho g / k the penetration.
 #  4. a tool's own Output Frequency: resting.yaml with Exodus records every 100 steps and the
 #     floor's CSV every 7 steps writes exactly every 7th row of the every-step run's CSV.
+#  4b. Stick Slip's Elastic Slip: the two resting points pulled along x by half their Coulomb
+#     bound (0.5 mu rho g, ramped in over 5 ms while the contact settles) and damped to rest
+#     stick at a tangential offset of half the Elastic Slip gamma (the tangential spring
+#     mu N / gamma holds 0.5 mu N there: 1 %); without it (the Penalty Stiffness as the
+#     tangential one) at 0.5 mu phi, phi = rho g / k the penetration.
 # usage: run_tools.sh KERF MPIEXEC WORKDIR
 set -u
 kerf=$1 mpiexec=$2 work=$3
