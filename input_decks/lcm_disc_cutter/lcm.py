@@ -299,18 +299,32 @@ def run_motion(run):
     return x0, speed, lx, min(0.75, (x0 + speed * final) / lx)
 
 
-def speed_of(folder, penetration):
-    """The rolling speed of a sweep's run at this penetration."""
+def speed_of(folder, penetration=None):
+    """The rolling speed of a sweep's run at this penetration (None: of its first run)."""
+    if penetration is None:
+        runs = sorted(n for n in os.listdir(folder) if os.path.exists(os.path.join(folder, n, "lcm.yaml")))
+        if not runs:
+            raise ValueError("%s holds no run (no p<P>/lcm.yaml)" % folder)
+        return run_motion(os.path.join(folder, runs[0]))[1]
     return run_motion(os.path.join(folder, "p%g" % penetration))[1]
 
 
 def speed_change(fast, slow):
-    """Pairs the runs of two sweeps (FAST/p<P>[-y<k>] with SLOW's folder of the same name, e.g. one
-    sweep at half the other's speed) over the steady window both cover (the shorter one's, when
-    one ran --stop-at). Per penetration: each phase's mean normal force at both speeds, the
-    lattice means (over the phases both have) with their batch-means standard errors (as
-    combine's), and the relative change of the normal and rolling forces from FAST to SLOW, the
-    normal's with its standard error (the two means' errors, independent, in quadrature)."""
+    """Pairs the runs of the sweeps at two speeds (FAST/p<P>[-y<k>] with SLOW's folders of the same
+    name, e.g. sweeps at half the other's speed) over the steady window all cover (the shortest
+    one's, when one ran --stop-at). FAST and SLOW are each a sweep folder or a list of them:
+    replicates at one speed, the same scene drawn again (a slightly different step, another
+    number of ranks) where one run is one draw of a chaotic spread. Only the run names every
+    folder has count, so each replicate covers the same lattice phases.
+
+    Per penetration and speed: each phase's mean normal force (the replicates' mean), the
+    lattice mean (over phases and replicates) with two standard errors: `se`, by batch means
+    over every run's window (the scatter within runs, as combine's), and `replicate_se`, from
+    the replicates' scatter about their phase's mean, pooled over the phases (NaN with one
+    replicate); and the relative change of the normal and rolling forces from FAST to SLOW, the
+    normal's with both errors (the two speeds' errors, independent, in quadrature)."""
+    fast = [fast] if isinstance(fast, str) else list(fast)
+    slow = [slow] if isinstance(slow, str) else list(slow)
     def runs(folder):  # run folder name -> (penetration, phase), as run_folder names them
         found = {}
         for name in os.listdir(folder):
@@ -318,9 +332,15 @@ def speed_change(fast, slow):
             if m and os.path.exists(os.path.join(folder, name, "lcm_Disc.csv")):
                 found[name] = (float(m.group(1)), int(m.group(2) or 0))
         return found
-    both = runs(fast)
-    both = {name: key for name, key in runs(slow).items() if name in both}
-    motion = {(f, n): run_motion(os.path.join(f, n)) for f in (fast, slow) for n in both}
+    both = runs(fast[0])
+    for folder in fast[1:] + slow:
+        both = {name: key for name, key in runs(folder).items() if name in both}
+    motion = {(f, n): run_motion(os.path.join(f, n)) for f in fast + slow for n in both}
+    for side in (fast, slow):
+        speeds = {motion[(f, n)][1] for f in side for n in both}
+        if len(speeds) > 1:
+            raise ValueError("the replicates %s are at different speeds (%s m/s)"
+                             % (", ".join(side), ", ".join("%g" % v for v in sorted(speeds))))
     end = min(m[3] for m in motion.values())
     def window(folder, name):
         x0, speed, lx, _ = motion[(folder, name)]
@@ -334,19 +354,25 @@ def speed_change(fast, slow):
     out = []
     for pen in sorted({p for p, _ in both.values()}):
         names = sorted((k, name) for name, (p, k) in both.items() if p == pen)
-        sides = {}
-        for folder in (fast, slow):
-            w = [window(folder, name) for _, name in names]
-            sides[folder] = dict(
-                speed=motion[(folder, names[0][1])][1], phase_normals=[stats(normal)[0] for normal, _ in w],
-                normal=sum(stats(normal)[0] for normal, _ in w) / len(w),
-                rolling=sum(stats(rolling)[0] for _, rolling in w) / len(w),
-                se=standard_error([m for normal, _ in w for m in batch_means(normal)]))
-        f, s = sides[fast], sides[slow]
+        sides = []
+        for side in (fast, slow):
+            w = [[window(folder, name) for _, name in names] for folder in side]  # [replicate][phase]
+            means = [[stats(normal)[0] for normal, _ in phases] for phases in w]
+            phase_normals = [sum(m[j] for m in means) / len(means) for j in range(len(names))]
+            scatter = sum((m[j] - phase_normals[j]) ** 2 for m in means for j in range(len(names)))
+            dof = len(names) * (len(side) - 1)
+            sides.append(dict(
+                speed=motion[(side[0], names[0][1])][1], replicates=len(side), phase_normals=phase_normals,
+                replicate_normals=means, normal=sum(phase_normals) / len(names),
+                rolling=sum(stats(rolling)[0] for phases in w for _, rolling in phases) / (len(names) * len(side)),
+                se=standard_error([m for phases in w for normal, _ in phases for m in batch_means(normal)]),
+                replicate_se=math.sqrt(scatter / dof / (len(names) * len(side))) if dof else float("nan")))
+        f, s = sides
         ratio = s["normal"] / f["normal"]
+        error = lambda key: ratio * math.hypot(f[key] / f["normal"], s[key] / s["normal"])
         out.append(dict(penetration_mm=pen, end=end, phases=[k for k, _ in names],
                         fast=f, slow=s, normal_change=ratio - 1.0, rolling_change=s["rolling"] / f["rolling"] - 1.0,
-                        normal_change_se=ratio * math.hypot(f["se"] / f["normal"], s["se"] / s["normal"])))
+                        normal_change_se=error("se"), normal_change_replicate_se=error("replicate_se")))
     return out
 
 

@@ -1,9 +1,9 @@
 #!/usr/bin/python3
 """Tests of lcm.py's sweep machinery: the statistics of the steady window (batch-means standard
-error, the phases' combination, the weighted trend, two sweeps' speed change) against
-hand-computed values, the lattice
-phase's deck, the finished-run test behind --reuse, and (with KERF set to the kerf binary) a tiny
-sweep at two phases on two jobs that --reuse then takes back without running kerf again.
+error, the phases' combination, the weighted trend, the speed change of sweeps and their
+replicates) against hand-computed values, the lattice phase's deck, the finished-run test behind
+--reuse, and (with KERF set to the kerf binary) a tiny sweep at two phases on two jobs that
+--reuse then takes back without running kerf again.
 
   KERF=build/kerf /usr/bin/python3 test_lcm.py
 """
@@ -201,6 +201,35 @@ class SpeedChange(unittest.TestCase):
         self.assertAlmostEqual(r["normal_change_se"], (145.0 / 150.0) * math.hypot(se_fast / 150.0, se_slow / 145.0),
                                places=9)
 
+    def test_replicates_count_their_scatter_about_each_phase(self):
+        # A second draw at each speed (e.g. a slightly different step); SLOW2 lacks phase 1's run,
+        # which then counts in no folder.
+        fast2, slow2 = os.path.join(self.root, "fast2"), os.path.join(self.root, "slow2")
+        self.sweep(fast2, 5.0, None, [lambda x: 180.0, lambda x: 120.0])
+        self.sweep(slow2, 2.5, 0.5, [lambda x: 160.0, lambda x: 130.0])
+        (r,) = lcm.speed_change([self.fast, fast2], [self.slow, slow2])
+        self.assertEqual(r["phases"], [0, 1])
+        f, s = r["fast"], r["slow"]
+        self.assertEqual((f["replicates"], s["replicates"]), (2, 2))
+        for got, want in zip(f["phase_normals"] + s["phase_normals"], [190, 110, 170, 120]):
+            self.assertAlmostEqual(got, want, places=9)
+        self.assertAlmostEqual(f["normal"], 150.0, places=9)
+        self.assertAlmostEqual(s["normal"], 145.0, places=9)
+        # Each run 10 kN from its phase's mean: scatter 4 x 100 over 2 (phases) x 1 degrees of freedom
+        # = 200, over 4 runs: the lattice mean's error sqrt(50) at both speeds.
+        self.assertAlmostEqual(f["replicate_se"], math.sqrt(50.0), places=9)
+        self.assertAlmostEqual(s["replicate_se"], math.sqrt(50.0), places=9)
+        self.assertAlmostEqual(r["normal_change_replicate_se"],
+                               (145.0 / 150.0) * math.hypot(math.sqrt(50.0) / 150.0, math.sqrt(50.0) / 145.0),
+                               places=9)
+        self.assertTrue(math.isnan(lcm.speed_change(self.fast, self.slow)[0]["normal_change_replicate_se"]))
+        shutil.rmtree(os.path.join(slow2, "p7-y1"))
+        (r,) = lcm.speed_change([self.fast, fast2], [self.slow, slow2])
+        self.assertEqual(r["phases"], [0])
+        self.assertAlmostEqual(r["slow"]["normal"], 170.0, places=9)
+        with self.assertRaisesRegex(ValueError, "at different speeds"):
+            lcm.speed_change([self.fast, self.slow], [slow2])
+
     def test_a_run_short_of_the_window_is_refused(self):
         path = os.path.join(self.slow, "p7-y1", "lcm_Disc.csv")
         with open(path) as f:
@@ -220,6 +249,20 @@ class SpeedChange(unittest.TestCase):
         loose = subprocess.run(cmd + ["5"], capture_output=True, text=True)
         self.assertEqual(loose.returncode, 0, loose.stderr)
         self.assertIn("PASS", loose.stdout)
+
+    def test_the_command_groups_the_sweeps_by_speed(self):
+        fast2 = os.path.join(self.root, "fast2")
+        self.sweep(fast2, 5.0, None, [lambda x: 180.0, lambda x: 120.0])
+        cmd = [sys.executable, os.path.join(HERE, "compare.py"), "--speed-change"]
+        out = subprocess.run(cmd + [self.slow, self.fast, fast2], capture_output=True, text=True)
+        self.assertEqual(out.returncode, 0, out.stderr)
+        self.assertIn("5 -> 2.5 m/s", out.stdout)
+        self.assertIn("2 and 1 replicates", out.stdout)
+        self.assertIn("phase 0: normal 190.0 (200.0, 180.0) -> 180.0 kN", out.stdout)
+        self.assertNotIn("replicates' scatter", out.stdout)  # one replicate at 2.5 m/s: no scatter there
+        one = subprocess.run(cmd + [self.fast, fast2], capture_output=True, text=True)
+        self.assertEqual(one.returncode, 1)
+        self.assertIn("needs sweeps at two speeds, not 5 m/s", one.stderr)
 
 
 @unittest.skipUnless(os.environ.get("KERF"), "KERF (the kerf binary) not set")
