@@ -75,7 +75,7 @@ MATERIALS = {"lps": 'Material Model: "Elastic"', "pals": 'Material Model: "Pals"
 
 def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, material="lps", contact_radius=0.6,
          disc_y=0.0, stop_at=None, damping=0.0, disc_friction="Velocity",
-         disc_spin="prescribed", elastic_slip=0.0, safety_factor=0.7):
+         disc_spin="prescribed", elastic_slip=0.0, safety_factor=0.7, dwell=0.0):
     """The deck's text, the disc centre's start x and its travel. disc_y (m) moves the disc's line of
     cut across the block: 0 is midway between two rows of points (an even number of rows). stop_at
     (a fraction of the block's length) ends the run when the disc centre gets there, instead of
@@ -84,7 +84,10 @@ def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, mate
     Model (contact/rigid_bodies.hpp); disc_spin "free" lets it turn on its bearing (Free Spin) instead
     of prescribing the no-slip rate. elastic_slip > 0 (a fraction of dx) writes Stick Slip's Elastic
     Slip on the disc. safety_factor is the Verlet solver's (the template's 0.7 by default): a
-    slightly different step gives another draw of a chaotic run (README, "one draw of a spread")."""
+    slightly different step gives another draw of a chaotic run (README, "one draw of a spread").
+    dwell > 0 (s, with stop_at) stops the disc where stop_at would end the run and holds it there
+    for that long (Position X: "X0 + SPEED*min(t, T_STOP)"), so the run ends dwell later: up to
+    the stop it is the run without it, step for step."""
     v = VARIANTS[variant]
     dx = v["dx"]
     horizon = 3.2 * dx  # the paper's delta / dx (16 mm / 5 mm), kept at every spacing
@@ -131,6 +134,10 @@ def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, mate
         text = insert_after(text, "      Safety Factor: 0.7\n", "      Numerical Damping: %.6g\n" % damping)
     if safety_factor != 0.7:
         text = replace_line(text, "      Safety Factor: 0.7\n", "      Safety Factor: %.6g\n" % safety_factor)
+    if dwell > 0.0:
+        assert stop_at is not None, "a dwell needs stop_at: where the disc stops"
+        text = replace_line(text, '      Position X: "X0 + SPEED*t"\n', '      Position X: "X0 + SPEED*min(t, TSTOP)"\n')
+        subs["TSTOP"], subs["FINAL"] = repr(travel / speed), repr(travel / speed + dwell)
     if DAMAGE[damage] is None:
         text = text.replace("  Damage Models:\nDAMAGE", "").replace('      Damage Model: "Rock Failure"\n', "")
         del subs["DAMAGE\n"]
@@ -236,9 +243,10 @@ def run_one(args, pen, phase):
                             args.material, args.contact_radius, disc_y=phase * v["dx"] / args.phases,
                             stop_at=args.stop_at, damping=args.numerical_damping,
                             disc_friction=args.disc_friction, disc_spin=args.disc_spin,
-                            elastic_slip=args.elastic_slip, safety_factor=args.safety_factor)
+                            elastic_slip=args.elastic_slip, safety_factor=args.safety_factor,
+                            dwell=args.dwell / 1000.0)
     wall_path = os.path.join(run, "wall_s.txt")  # the run's wall time, kept for a reused run's sweep row
-    rows = finished(run, text, travel / args.speed) if args.reuse else None
+    rows = finished(run, text, travel / args.speed + args.dwell / 1000.0) if args.reuse else None
     if rows is not None:
         say("p = %g mm, phase %d: reusing the finished run in %s" % (pen, phase, run))
         wall = float("nan")
@@ -269,7 +277,28 @@ def run_one(args, pen, phase):
     say("p = %g mm, phase %d: normal %.1f +- %.1f kN (standard error %.1f), rolling %.2f kN, side (median) %.2f kN"
         " (%d samples, %.0f s)" % (pen, phase, n_mean, n_std, standard_error(batch_means(normal)),
                                    stats(rolling)[0], side, len(s), wall))
+    if args.dwell > 0:
+        cut, blocks = dwell_relaxation(rows, travel / args.speed, 2 * v["dx"] / args.speed)
+        say("p = %g mm, phase %d: disc stopped at %.2f lx: normal %.1f kN over its last 2 rows (%.1f ms), then %s kN "
+            "over the dwell's %g ms blocks" % (pen, phase, args.stop_at, cut, 2e3 * v["dx"] / args.speed,
+                                               ", ".join("%.1f" % b for b in blocks), 1e3 * DWELL_BLOCK))
     return dict(rows=rows, normal=normal, rolling=rolling, side=side, finite=finite, wall=wall)
+
+
+DWELL_BLOCK = 0.002  # s: the dwell's force is averaged over blocks this long
+
+
+def dwell_relaxation(rows, t_stop, last):
+    """How the normal force relaxes on a disc that stopped at t_stop (deck's dwell): its mean over
+    the cut's `last` seconds before the stop, and its means over the dwell's consecutive
+    DWELL_BLOCK-long blocks (those the history fills to within one output interval), kN."""
+    def mean(a, b):
+        values = [float(r["normal"]) / 1000 for r in rows if a <= float(r["time"]) < b]
+        return sum(values) / len(values) if values else float("nan")
+    end, before = float(rows[-1]["time"]), float(rows[-2]["time"])
+    blocks = int((end + 1.5 * (end - before) - t_stop) / DWELL_BLOCK)
+    return mean(t_stop - last, t_stop), [mean(t_stop + k * DWELL_BLOCK, t_stop + (k + 1) * DWELL_BLOCK)
+                                         for k in range(blocks)]
 
 
 def combine(pen, runs):
@@ -290,12 +319,16 @@ def combine(pen, runs):
 def run_motion(run):
     """A run's disc path and steady window, read back from its deck (RUN/lcm.yaml): the disc
     centre's start x0 and speed (Position X: "X0 + SPEED*t"), the block's length and where the
-    steady window ends, as a fraction of that length (0.75, or the --stop-at the run ended at)."""
+    steady window ends, as a fraction of that length (0.75, or the --stop-at the run ended at, or
+    where the disc stopped for a dwell: Position X: "X0 + SPEED*min(t, T_STOP)")."""
     with open(os.path.join(run, "lcm.yaml")) as f:
         text = f.read()
-    x0, speed = (float(x) for x in re.search(r'Position X: "([-0-9.eE]+) *\+ *([0-9.eE+-]+)\*t"', text).groups())
+    m = re.search(r'Position X: "([-0-9.eE]+) *\+ *([0-9.eE+-]+)\*(?:t|min\(t, *([0-9.eE+-]+)\))"', text)
+    x0, speed = float(m.group(1)), float(m.group(2))
     lx = float(re.search(r"X Length: *([0-9.eE+-]+)", text).group(1))
     final = float(re.search(r"Final Time: *([0-9.eE+-]+)", text).group(1))
+    if m.group(3) is not None:
+        final = min(final, float(m.group(3)))
     return x0, speed, lx, min(0.75, (x0 + speed * final) / lx)
 
 
@@ -399,6 +432,10 @@ def main():
                    help="end each run when the disc centre reaches this fraction of the block's length "
                         "(0.25 < FRACTION <= 0.75; the steady window ends there too): a shorter run for a check, "
                         "e.g. of the speed")
+    a.add_argument("--dwell", type=float, default=0.0, metavar="MS",
+                   help="with --stop-at: stop the disc there and hold it for MS milliseconds, and print how the normal "
+                        "force relaxes meanwhile (a rate-independent response would hold it); the steady window "
+                        "ends at the stop")
     a.add_argument("--reuse", action="store_true",
                    help="take back a run whose folder holds the same deck and a finished force history")
     a.add_argument("--damage", default="tension", choices=sorted(DAMAGE))
@@ -447,6 +484,8 @@ def main():
         a.error("--safety-factor %g: expected a fraction of the stable step in (0, 1]" % args.safety_factor)
     if args.stop_at is not None and not 0.25 < args.stop_at <= 0.75:
         a.error("--stop-at %g: expected a fraction of the block's length in (0.25, 0.75]" % args.stop_at)
+    if args.dwell < 0.0 or (args.dwell > 0.0 and args.stop_at is None):
+        a.error("--dwell %g: expected milliseconds >= 0, and only with --stop-at (where the disc stops)" % args.dwell)
     args.out = args.out or os.path.join(HERE, "results", args.variant)
     out = args.out
     os.makedirs(out, exist_ok=True)

@@ -132,6 +132,33 @@ class Decks(unittest.TestCase):
         self.assertLessEqual(max(xc), 0.10)
         self.assertGreater(max(xc), 0.099)
 
+    def test_a_dwell_holds_the_disc_where_the_run_would_stop(self):
+        statements = lambda text: [l for l in text.splitlines() if not l.startswith("#")]
+        stop, x0, travel = lcm.deck(*self.ARGS, stop_at=0.5)
+        dwell, x0_dwell, travel_dwell = lcm.deck(*self.ARGS, stop_at=0.5, dwell=0.01)
+        self.assertEqual((x0_dwell, travel_dwell), (x0, travel))
+        t_stop = travel / 5.0
+        self.assertEqual([l for l in statements(dwell) if l not in statements(stop)],
+                         ['      Position X: "%r + 5.0*min(t, %r)"' % (x0, t_stop), "    Final Time: %r" % (t_stop + 0.01)])
+        with tempfile.TemporaryDirectory() as run:
+            with open(os.path.join(run, "lcm.yaml"), "w") as f:
+                f.write(dwell)
+            got_x0, speed, lx, end = lcm.run_motion(run)
+            self.assertEqual((got_x0, speed), (x0, 5.0))
+            self.assertAlmostEqual(end, 0.5, places=12)  # the window ends at the stop, not at the final time
+            r = subprocess.run([sys.executable, os.path.join(HERE, "lcm.py"), "--variant", "tiny", "--dwell", "10",
+                                "--out", os.path.join(run, "sweep")], capture_output=True, text=True)
+            self.assertEqual(r.returncode, 2)
+            self.assertIn("only with --stop-at", r.stderr)
+        # 300 kN while cutting, then 200 and 100 kN over the dwell's two 2 ms blocks (outputs every 0.1 ms)
+        rows = [dict(time=repr(k * 1e-4), normal=repr(1000.0 * (300 if k < 100 else 200 if k < 120 else 100)))
+                for k in range(140)]
+        cut, blocks = lcm.dwell_relaxation(rows, 0.01, 0.004)
+        self.assertAlmostEqual(cut, 300.0, places=9)
+        self.assertEqual(len(blocks), 2)
+        self.assertAlmostEqual(blocks[0], 200.0, places=9)
+        self.assertAlmostEqual(blocks[1], 100.0, places=9)
+
     def test_finished_needs_the_same_deck_and_the_whole_history(self):
         text, _, travel = lcm.deck(*self.ARGS)
         final = travel / 5.0
