@@ -278,9 +278,10 @@ def run_one(args, pen, phase):
         " (%d samples, %.0f s)" % (pen, phase, n_mean, n_std, standard_error(batch_means(normal)),
                                    stats(rolling)[0], side, len(s), wall))
     if args.dwell > 0:
-        cut, blocks = dwell_relaxation(rows, travel / args.speed, 2 * v["dx"] / args.speed)
+        last_rows = 2 * v["dx"] / args.speed  # s: the cut's last two rows of points
+        cut, blocks = dwell_relaxation(rows, travel / args.speed, last_rows)
         say("p = %g mm, phase %d: disc stopped at %.2f lx: normal %.1f kN over its last 2 rows (%.1f ms), then %s kN "
-            "over the dwell's %g ms blocks" % (pen, phase, args.stop_at, cut, 2e3 * v["dx"] / args.speed,
+            "over the dwell's %g ms blocks" % (pen, phase, args.stop_at, cut, 1e3 * last_rows,
                                                ", ".join("%.1f" % b for b in blocks), 1e3 * DWELL_BLOCK))
     return dict(rows=rows, normal=normal, rolling=rolling, side=side, finite=finite, wall=wall)
 
@@ -291,12 +292,13 @@ DWELL_BLOCK = 0.002  # s: the dwell's force is averaged over blocks this long
 def dwell_relaxation(rows, t_stop, last):
     """How the normal force relaxes on a disc that stopped at t_stop (deck's dwell): its mean over
     the cut's `last` seconds before the stop, and its means over the dwell's consecutive
-    DWELL_BLOCK-long blocks (those the history fills to within one output interval), kN."""
+    DWELL_BLOCK-long blocks (those the history reaches the end of), kN."""
     def mean(a, b):
         values = [float(r["normal"]) / 1000 for r in rows if a <= float(r["time"]) < b]
         return sum(values) / len(values) if values else float("nan")
-    end, before = float(rows[-1]["time"]), float(rows[-2]["time"])
-    blocks = int((end + 1.5 * (end - before) - t_stop) / DWELL_BLOCK)
+    blocks = 0
+    while reaches(rows, t_stop + (blocks + 1) * DWELL_BLOCK):
+        blocks += 1
     return mean(t_stop - last, t_stop), [mean(t_stop + k * DWELL_BLOCK, t_stop + (k + 1) * DWELL_BLOCK)
                                          for k in range(blocks)]
 
