@@ -328,11 +328,15 @@ void Contact::rebuild(Scene& s) {
   force_.assign(3 * static_cast<size_t>(owned), 0.0);
   volume_.resize(nlocal);
   horizon_.resize(nlocal);
+  density_.resize(nlocal);
   const double* h = s.fields.get(field::horizon);
-  for (int i = 0; i < owned; ++i) volume_[i] = cloud.volume[s.dec.cloud_index[i]], horizon_[i] = h[i];
+  const double* rho = s.fields.get(field::density);
+  for (int i = 0; i < owned; ++i)
+    volume_[i] = cloud.volume[s.dec.cloud_index[i]], horizon_[i] = h[i], density_[i] = rho[i];
   for (size_t g = 0; g < ghost_cloud_.size(); ++g) {
     volume_[owned + g] = cloud.volume[ghost_cloud_[g]];
     horizon_[owned + g] = s.horizon_of_cloud[ghost_cloud_[g]];
+    density_[owned + g] = s.blocks[cloud.block[ghost_cloud_[g]]].material->density();  // a block's material
   }
   if (s.num_ranks > 1) {
     std::vector<long long> gids(s.dec.cloud_index.begin(), s.dec.cloud_index.begin() + owned);
@@ -387,7 +391,7 @@ void Contact::compute(Scene& s, bool bonds_broke) {
     halo_->import(v_.data(), 3);
   }
   std::fill(force_.begin(), force_.end(), 0.0);
-  const ContactPoints pts{owned, y_.data(), v_.data(), volume_.data(), horizon_.data()};
+  const ContactPoints pts{owned, y_.data(), v_.data(), volume_.data(), horizon_.data(), density_.data()};
   for (size_t m = 0; m < models_.size(); ++m)
     if (!partners_[m].empty())
       models_[m].model->add_force(pts, offsets_[m].data(), partners_[m].data(), reach_[m].data(), force_.data());

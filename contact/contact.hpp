@@ -71,7 +71,7 @@ class Contact {
   // The contact points: owned points, then ghosts (cloud indices in ghost_cloud_).
   int num_owned_ = 0;
   std::vector<long long> ghost_cloud_;
-  std::vector<double> y_, v_, volume_, horizon_;
+  std::vector<double> y_, v_, volume_, horizon_, density_;
   std::unique_ptr<Halo> halo_;
   // Pair lists, one CSR over owned points per model.
   std::vector<std::vector<int>> offsets_, partners_;

@@ -8,13 +8,15 @@
 namespace kerf {
 
 // The points a contact evaluation sees: this rank's owned points first, then copies of other
-// ranks' points near them. Per point: current position y and velocity v (3 each), volume, horizon.
+// ranks' points near them. Per point: current position y and velocity v (3 each), volume, horizon,
+// density.
 struct ContactPoints {
   int num_owned = 0;
   const double* y = nullptr;
   const double* v = nullptr;
   const double* volume = nullptr;
   const double* horizon = nullptr;
+  const double* density = nullptr;
 };
 
 class ContactModel {

@@ -16,22 +16,27 @@ class ShortRangeForce : public ContactModel {
         .required_double("Spring Constant", "Pa", "stiffness k; the pair constant is 18 k / (pi horizon^4), as Peridigm's",
                          0.0, true)
         .optional_double("Friction Coefficient", 0.0, "", "Coulomb friction coefficient", 0.0)
+        .add({"Damping Ratio", ParamType::Double, false, "0", "",
+              "fraction of critical damping of a dashpot beside each pair's spring (Kerf's; 0: Peridigm's elastic "
+              "contact, 1: critical)",
+              0.0, 1.0})
         .optional_bool("Verbose", false, "accepted for Peridigm decks");
   }
   ShortRangeForce(const Teuchos::ParameterList& p, const std::string& path)
       : radius_(get_double(p, "Contact Radius", path)),
         spring_(get_double(p, "Spring Constant", path)),
-        friction_(get_double(p, "Friction Coefficient", path)) {}
+        friction_(get_double(p, "Friction Coefficient", path)),
+        damping_(get_double(p, "Damping Ratio", path)) {}
 
   double contact_radius() const override { return radius_; }
   void add_force(const ContactPoints& pts, const int* offsets, const int* partners, const double* reach,
                  double* f) const override {
     short_range_force::add_force(pts.num_owned, offsets, partners, reach, pts.y, pts.v, pts.volume, pts.horizon,
-                                 radius_, spring_, friction_, f);
+                                 pts.density, radius_, spring_, friction_, damping_, f);
   }
 
  private:
-  double radius_, spring_, friction_;
+  double radius_, spring_, friction_, damping_;
 };
 
 }  // namespace

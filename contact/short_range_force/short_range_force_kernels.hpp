@@ -13,19 +13,32 @@
 // kicks its points apart (Peridigm keeps such pairs out of contact altogether).
 // (Current Peridigm sources write 3.1415 for pi; its gold files were made with pi itself: the
 // bounce in Contact_2x1x1 matches pi and is off by the 3e-5 of 3.1415.)
+// Damping Ratio zeta (Kerf's, not Peridigm's; 0 gives Peridigm's force): a dashpot along n beside
+// each pair's spring, the linear spring-dashpot of discrete-element codes (Cundall & Strack 1979).
+// The pair's spring is k = (c_i + c_j) V_i V_j (the force on i is k (R - d)), its reduced mass
+// m = m_i m_j / (m_i + m_j) with m_p = rho_p V_p, and the dashpot 2 zeta sqrt(k m) acts on the
+// closing rate (v_i - v_j).n. The normal force never pulls (spring + dashpot >= 0), so an
+// isolated two-point collision rebounds with the restitution coefficient of Schwager & Poschel
+// (2008, Granular Matter 10, eq. 10): e = exp(-(b/w) (pi - atan(2 b w / (w^2 - b^2)))), with
+// b = zeta w0, w = w0 sqrt(1 - zeta^2), w0 = sqrt(k/m) (zeta < 1/sqrt 2). The friction is
+// mu times that normal force. Why: without it every pair bounces elastically, so points freed by
+// broken bonds rattle for ever; a rattle of a few m/s turns Coulomb friction, whose direction
+// follows the instantaneous slip, into a drag proportional to the mean slip rate.
 #include <cmath>
 
 namespace kerf::short_range_force {
 
 inline void add_force(int num_owned, const int* offsets, const int* partners, const double* reach, const double* y,
-                      const double* v,
-                      const double* volume, const double* horizon, double contact_radius, double spring_constant,
-                      double friction, double* f) {
+                      const double* v, const double* volume, const double* horizon, const double* density,
+                      double contact_radius, double spring_constant, double friction, double damping_ratio,
+                      double* f) {
   const double half_c = 9.0 * spring_constant / M_PI;
   for (int i = 0; i < num_owned; ++i) {
     const double yi0 = y[3 * i], yi1 = y[3 * i + 1], yi2 = y[3 * i + 2];
     const double hi = horizon[i];
     const double ci = half_c / (hi * hi * hi * hi * hi);
+    const double* vi = v + 3 * i;
+    const double mi = density[i] * volume[i];
     double f0 = 0, f1 = 0, f2 = 0;
     for (int k = offsets[i]; k < offsets[i + 1]; ++k) {
       const int j = partners[k];
@@ -35,14 +48,21 @@ inline void add_force(int num_owned, const int* offsets, const int* partners, co
       if (!(d < radius)) continue;
       const double hj = horizon[j];
       const double cj = half_c / (hj * hj * hj * hj * hj);
-      const double normal = (ci + cj) * (radius - d) * volume[j];  // force density magnitude
+      double normal = (ci + cj) * (radius - d) * volume[j];  // force density magnitude
       const double n0 = e0 / d, n1 = e1 / d, n2 = e2 / d;
+      const double* vj = v + 3 * j;
+      if (damping_ratio > 0.0) {
+        const double closing = (vi[0] - vj[0]) * n0 + (vi[1] - vj[1]) * n1 + (vi[2] - vj[2]) * n2;
+        const double mj = density[j] * volume[j];
+        // dashpot force density on i: 2 zeta sqrt(k m) closing / V_i, with k / V_i = (c_i + c_j) V_j
+        const double k_per_vi = (ci + cj) * volume[j];
+        normal += 2.0 * damping_ratio * std::sqrt(k_per_vi * mi * mj / ((mi + mj) * volume[i])) * closing;
+        if (!(normal > 0.0)) continue;
+      }
       f0 -= normal * n0;
       f1 -= normal * n1;
       f2 -= normal * n2;
       if (friction == 0.0) continue;
-      const double* vi = v + 3 * i;
-      const double* vj = v + 3 * j;
       const double vin = vi[0] * n0 + vi[1] * n1 + vi[2] * n2, vjn = vj[0] * n0 + vj[1] * n1 + vj[2] * n2;
       const double w0 = 0.5 * ((vi[0] - vin * n0) - (vj[0] - vjn * n0));
       const double w1 = 0.5 * ((vi[1] - vin * n1) - (vj[1] - vjn * n1));

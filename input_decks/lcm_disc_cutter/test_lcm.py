@@ -85,6 +85,19 @@ class Decks(unittest.TestCase):
         self.assertEqual(damped.index("      Numerical Damping: 0.005"), damped.index("      Safety Factor: 0.7") + 1)
         self.assertFalse(any("Numerical Damping" in l for l in plain))
 
+    def test_contact_damping_goes_to_the_fragments_model_only(self):
+        statements = lambda text: [l for l in text.splitlines() if not l.startswith("#")]
+        plain = statements(lcm.deck(*self.ARGS)[0])
+        text = lcm.deck(*self.ARGS, contact_damping=0.5)[0]
+        self.assertEqual([l for l in statements(text) if l not in plain], ["        Damping Ratio: 0.5"])
+        fragments = text[text.index("      Fragments:"):text.index("    Interactions:")]
+        self.assertIn("Damping Ratio: 0.5", fragments)
+        self.assertFalse(any("Damping Ratio" in l for l in plain))
+        r = subprocess.run([sys.executable, os.path.join(HERE, "lcm.py"), "--variant", "tiny", "--contact-damping", "1.5",
+                            "--out", tempfile.mkdtemp()], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("--contact-damping 1.5: expected a fraction of critical damping", r.stderr)
+
     def test_disc_friction_names_the_model_on_the_disc_only(self):
         statements = lambda text: [l for l in text.splitlines() if not l.startswith("#")]
         plain = statements(lcm.deck(*self.ARGS)[0])
