@@ -336,7 +336,7 @@ void Contact::rebuild(Scene& s) {
   for (size_t g = 0; g < ghost_cloud_.size(); ++g) {
     volume_[owned + g] = cloud.volume[ghost_cloud_[g]];
     horizon_[owned + g] = s.horizon_of_cloud[ghost_cloud_[g]];
-    density_[owned + g] = s.blocks[cloud.block[ghost_cloud_[g]]].material->density();  // a block's material
+    density_[owned + g] = s.blocks[cloud.block[ghost_cloud_[g]]].material->density();  // the rule that fills field::density
   }
   if (s.num_ranks > 1) {
     std::vector<long long> gids(s.dec.cloud_index.begin(), s.dec.cloud_index.begin() + owned);

@@ -22,8 +22,8 @@
 // (2008, Granular Matter 10, eq. 10): e = exp(-(b/w) (pi - atan(2 b w / (w^2 - b^2)))), with
 // b = zeta w0, w = w0 sqrt(1 - zeta^2), w0 = sqrt(k/m) (zeta < 1/sqrt 2). The friction is
 // mu times that normal force. Why: without it every pair bounces elastically, so points freed by
-// broken bonds rattle for ever; a rattle of a few m/s turns Coulomb friction, whose direction
-// follows the instantaneous slip, into a drag proportional to the mean slip rate.
+// broken bonds rattle among their neighbours for ever, as real fragments do not (docs/behaviour.md,
+// Contact, with the rattle measured in the LCM scene).
 #include <cmath>
 
 namespace kerf::short_range_force {
