@@ -138,7 +138,7 @@ Contact::Contact(Teuchos::ParameterList& list, const std::string& path, const Po
       throw DeckError(join_path(mpath, "Contact Model"), "unknown contact model '" + type + "'" +
                                                              did_you_mean_hint(type, Registry<ContactModel>::instance().names()));
     entry->spec().check(m, mpath);
-    models_.push_back({name, entry->make(m, mpath)});
+    models_.push_back({name, mpath, entry->make(m, mpath)});
     model_names.push_back(name);
   }
   if (models_.empty()) throw DeckError(models_path, "no contact model defined");
@@ -218,11 +218,32 @@ void Contact::bind(Scene& s) {
   y_at_build_.assign(3 * static_cast<size_t>(num_owned_), 0.0);
 }
 
+std::string Contact::pair_state_model() const {
+  for (const auto& m : models_)
+    if (m.model->pair_state_size() > 0) return m.path;
+  return "";
+}
+
 void Contact::rebuild(Scene& s) {
   const auto start = std::chrono::steady_clock::now();
   const PointCloud& cloud = s.cloud;
   const double* y = s.fields.get(field::current_position);
   const int owned = s.dec.num_owned;
+  const size_t nm = models_.size();
+  // The old lists of the models that keep pair state, their partners as cloud indices (the
+  // ghosts' local indices change with the build), to carry each pair's state over below.
+  auto cloud_of_local = [&](int local) {
+    return local < owned ? s.dec.cloud_index[local] : ghost_cloud_[local - owned];
+  };
+  std::vector<std::vector<int>> old_offsets(nm);
+  std::vector<std::vector<long long>> old_partners(nm);
+  std::vector<std::vector<double>> old_state(nm);
+  for (size_t m = 0; m < nm && built_; ++m)
+    if (models_[m].model->pair_state_size() > 0) {
+      old_offsets[m].swap(offsets_[m]);
+      old_state[m].swap(pair_state_[m]);
+      for (const int local : partners_[m]) old_partners[m].push_back(cloud_of_local(local));
+    }
   // Every rank needs the current positions of the contact points near its own: gathered whole
   // (simple and exact; the cost is one allgather per rebuild).
   std::vector<long long> cloud_of;  // gathered point -> cloud index
@@ -267,7 +288,6 @@ void Contact::rebuild(Scene& s) {
   const bool track_breaks = broken_bonds_touch_ && damage;
   const auto& nb = s.dec.bonds;
   const double r2 = search_radius_ * search_radius_;
-  const size_t nm = models_.size();
   offsets_.assign(nm, std::vector<int>(owned + 1, 0));
   partners_.assign(nm, {});
   reach_.assign(nm, {});
@@ -322,6 +342,26 @@ void Contact::rebuild(Scene& s) {
     }
   }
 
+  // Pair state: a pair listed before keeps its state, a new one starts at 0. Both lists hold each
+  // point's partners in cloud order, so one merge per point matches them.
+  pair_state_.resize(nm);
+  for (size_t m = 0; m < nm; ++m) {
+    const size_t size = static_cast<size_t>(models_[m].model->pair_state_size());
+    pair_state_[m].assign(size * partners_[m].size(), 0.0);
+    if (size == 0 || old_offsets[m].empty()) continue;
+    for (int i = 0; i < owned; ++i) {
+      int o = old_offsets[m][i];
+      const int o_end = old_offsets[m][i + 1];
+      for (int k = offsets_[m][i]; k < offsets_[m][i + 1] && o < o_end; ++k) {
+        const long long c = cloud_of_local(partners_[m][k]);
+        while (o < o_end && old_partners[m][o] < c) ++o;
+        if (o < o_end && old_partners[m][o] == c)
+          std::copy(old_state[m].begin() + size * o, old_state[m].begin() + size * (o + 1),
+                    pair_state_[m].begin() + size * k);
+      }
+    }
+  }
+
   const size_t nlocal = owned + ghost_cloud_.size();
   y_.assign(3 * nlocal, 0.0);
   v_.assign(3 * nlocal, 0.0);
@@ -350,7 +390,7 @@ void Contact::rebuild(Scene& s) {
   search_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-void Contact::compute(Scene& s, bool bonds_broke) {
+void Contact::compute(Scene& s, bool bonds_broke, double dt) {
   const auto start = std::chrono::steady_clock::now();
   const double* y = s.fields.get(field::current_position);
   const double* v = s.fields.get(field::velocity);
@@ -394,7 +434,8 @@ void Contact::compute(Scene& s, bool bonds_broke) {
   const ContactPoints pts{owned, y_.data(), v_.data(), volume_.data(), horizon_.data(), density_.data()};
   for (size_t m = 0; m < models_.size(); ++m)
     if (!partners_[m].empty())
-      models_[m].model->add_force(pts, offsets_[m].data(), partners_[m].data(), reach_[m].data(), force_.data());
+      models_[m].model->add_force(pts, offsets_[m].data(), partners_[m].data(), reach_[m].data(), dt,
+                                  pair_state_[m].data(), force_.data());
   double* fc = s.fields.get(kContactForce);
   std::copy(force_.begin(), force_.end(), fc);
   seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -16,7 +16,10 @@
 // the skin (Search Radius minus the largest Contact Radius) since the last build, or bonds broke.
 // Until then every pair that can reach its contact radius is in the list, so the forces do not
 // depend on when the list was built. Each point's partners are kept in cloud order, so the
-// forces are also the same on any rank count and after a restart.
+// forces are also the same on any rank count and after a restart. A model's pair history
+// (ContactModel::pair_state_size) lives beside the list and moves with its pair when the list is
+// rebuilt, so it does not depend on when the list was built either; checkpoints do not hold it
+// yet, so a run with such a model does not resume (Simulation refuses).
 #include "contact/contact_model.hpp"
 #include "discretization/point_cloud.hpp"
 
@@ -42,8 +45,11 @@ class Contact {
   void bind(Scene& scene);
   // Collective. Contact_Force_Density of the owned points at the scene's current y and v.
   // `bonds_broke`: some bond broke since the last call (with Broken Bonds: Touch, the list is
-  // rebuilt if one of them was within the search radius at the last build).
-  void compute(Scene& scene, bool bonds_broke);
+  // rebuilt if one of them was within the search radius at the last build). dt: the explicit
+  // step this evaluation advances the models' pair histories by (0: a static evaluation).
+  void compute(Scene& scene, bool bonds_broke, double dt);
+  // The deck path of the first model that keeps a history per pair, or "" (none does).
+  std::string pair_state_model() const;
 
   double search_radius() const { return search_radius_; }
   // Figures for the run summary.
@@ -55,7 +61,7 @@ class Contact {
 
  private:
   struct Model {
-    std::string name;
+    std::string name, path;
     std::unique_ptr<ContactModel> model;
   };
   void rebuild(Scene& scene);
@@ -76,6 +82,7 @@ class Contact {
   // Pair lists, one CSR over owned points per model.
   std::vector<std::vector<int>> offsets_, partners_;
   std::vector<std::vector<double>> reach_;  // per pair: |xi| of a broken bond, else +infinity
+  std::vector<std::vector<double>> pair_state_;  // per model, pair_state_size() doubles a pair
   std::vector<double> force_;        // contact force density of the contact points (3 each)
   std::vector<double> y_at_build_;   // owned positions when the list was built
   // Touch: the owned points' intact bonds shorter than the search radius at the build (their

@@ -1,6 +1,7 @@
 // The Short Range Force contact kernel (contact/short_range_force/short_range_force_kernels.hpp)
-// against hand computation, its momentum balance, and the restitution of a two-point collision
-// against the linear spring-dashpot's closed form (Schwager & Poschel 2008).
+// against hand computation, its momentum balance, the restitution of a two-point collision
+// against the linear spring-dashpot's closed form (Schwager & Poschel 2008), and the Stick Slip
+// friction against the velocity law under a tangential load held below and above mu N.
 #include "contact/short_range_force/short_range_force_kernels.hpp"
 
 #include <gtest/gtest.h>
@@ -17,10 +18,14 @@ struct Pair {
   std::vector<double> volume{1e-6, 2e-6}, horizon{3e-3, 4e-3}, density{7800, 2600};
   std::vector<int> offsets{0, 1, 2}, partners{1, 0};
   std::vector<double> reach{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
-  std::vector<double> force(double radius, double k, double mu, double zeta) const {
+  std::vector<double> slip{0, 0, 0, 0, 0, 0};  // Stick Slip's pair state (3 per listed pair)
+  // dt > 0 with stick_slip: Stick Slip, advancing `slip` by one step; otherwise the velocity law
+  std::vector<double> force(double radius, double k, double mu, double zeta, double dt = 0.0,
+                            bool stick_slip = false) {
     std::vector<double> f(6, 0.0);
     kerf::short_range_force::add_force(2, offsets.data(), partners.data(), reach.data(), y.data(), v.data(),
-                                       volume.data(), horizon.data(), density.data(), radius, k, mu, zeta, f.data());
+                                       volume.data(), horizon.data(), density.data(), radius, k, mu, zeta, dt,
+                                       stick_slip ? slip.data() : nullptr, f.data());
     return f;
   }
   // the pair's spring: the force on either point is k_pair (R - d)
@@ -122,6 +127,81 @@ TEST(ShortRangeForce, RestitutionMatchesTheLinearSpringDashpot) {
   // without the "never pulls" rule the pair would rebound at exp(-pi zeta / sqrt(1 - zeta^2)):
   // 0.19 at zeta 0.5, against 0.29 with it
   EXPECT_GT(restitution(0.5), std::exp(-M_PI * 0.5 / std::sqrt(0.75)) + 0.05);
+}
+
+// Point 0 pressed on point 1 (held fixed) and pulled along y by a constant force T, its tangential
+// motion integrated by the solver's leapfrog. The pair's geometry is held (positions fixed, as on
+// a flat partner): only the velocities the friction sees move. Returns point 0's displacement
+// along y after each step, in elastic slips T / k_t, and the friction on it at the last step, in
+// mu N.
+struct Pulled {
+  std::vector<double> y;
+  double friction = 0;
+};
+Pulled pull(double load_over_mu_n, bool stick_slip, int steps) {
+  Pair p;
+  const double mu = 0.4;
+  p.y = {0, 0, 0, 0.8e-3, 0, 0};
+  const double kt = p.k_pair(kSpring) / p.volume[0];  // force density on 0 per unit slip (= the normal spring's)
+  const double normal = kt * 0.2e-3;                   // force density
+  const double load = load_over_mu_n * mu * normal;
+  const double dt = 0.1 * std::sqrt(p.density[0] / kt);  // a tenth of 1/w: well inside the stable step
+  Pulled out;
+  double u = 0;
+  for (int step = 0; step < steps; ++step) {
+    const auto f = p.force(kRadius, kSpring, mu, 0.0, dt, stick_slip);
+    EXPECT_NEAR(f[0], -normal, 1e-9 * normal);
+    EXPECT_NEAR(f[3] * p.volume[1], -f[0] * p.volume[0], 1e-9 * normal * p.volume[0]);  // the pair balances
+    EXPECT_NEAR(f[4] * p.volume[1], -f[1] * p.volume[0], 1e-9 * normal * p.volume[0]);
+    out.friction = f[1] / (mu * normal);
+    p.v[1] += dt * (load + f[1]) / p.density[0];
+    u += dt * p.v[1];
+    out.y.push_back(u / (load / kt));
+  }
+  return out;
+}
+
+TEST(ShortRangeForce, StickSlipHoldsALoadBelowMuNThatTheVelocityLawLetsCreep) {
+  // T = 0.4 mu N for 4000 steps (64 periods of the tangential spring)
+  const Pulled stick = pull(0.4, true, 4000), creep = pull(0.4, false, 4000);
+  // Stuck: the point oscillates on the tangential spring about the elastic slip T / k_t, between
+  // 0 and 2 (undamped; the spring's force peaks at 0.8 mu N), never beyond: the leapfrog's orbit
+  // reaches 2 / sqrt(1 - (w dt / 2)^2), w dt = 0.1 here.
+  double top = 0, mean = 0;
+  for (double y : stick.y) top = std::max(top, y), mean += y / stick.y.size();
+  EXPECT_LT(top, 2.0 / std::sqrt(1.0 - 0.05 * 0.05) + 1e-9);
+  EXPECT_GT(top, 1.99);
+  EXPECT_NEAR(mean, 1.0, 0.02);
+  // The velocity law flips the friction's sign about every step: the point drifts on without end
+  // (docs/behaviour.md, Contact): at about T dt / m, tens of elastic slips by the end, and still
+  // moving.
+  EXPECT_GT(creep.y.back(), 10.0);
+  EXPECT_GT(creep.y.back() - creep.y[creep.y.size() / 2], 0.4 * creep.y.back());
+}
+
+TEST(ShortRangeForce, StickSlipSlidesWithMuNAboveIt) {
+  // T = 2 mu N: after the elastic slip mu N / k_t the spring is at its bound and the friction is
+  // mu N against the slip, as the velocity law's
+  const Pulled slide = pull(2.0, true, 400);
+  EXPECT_NEAR(slide.friction, -1.0, 1e-12);
+  EXPECT_GT(slide.y.back(), 50.0);
+}
+
+TEST(ShortRangeForce, StickSlipForgetsTheSlipOutOfContactAndKeepsItInAStaticEvaluation) {
+  Pair p;
+  p.y = {0, 0, 0, 0.8e-3, 0, 0};
+  p.v = {0, 1, 0, 0, -1, 0};
+  p.force(kRadius, kSpring, 0.5, 0.0, 1e-9, true);
+  EXPECT_DOUBLE_EQ(p.slip[1], 2e-9);  // i's slip relative to j: (v_0 - v_1) dt
+  EXPECT_EQ(p.slip[4], -p.slip[1]);   // j's is its opposite, bit for bit
+  const std::vector<double> kept = p.slip;
+  const auto f = p.force(kRadius, kSpring, 0.5, 0.0, 0.0, true);  // static: the velocity law, slip untouched
+  EXPECT_EQ(p.slip, kept);
+  Pair q = p;
+  EXPECT_EQ(f, q.force(kRadius, kSpring, 0.5, 0.0));
+  p.y[3] = 1.2e-3;  // apart
+  p.force(kRadius, kSpring, 0.5, 0.0, 1e-9, true);
+  for (double g : p.slip) EXPECT_EQ(g, 0.0);
 }
 
 }  // namespace

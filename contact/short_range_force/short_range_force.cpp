@@ -20,23 +20,31 @@ class ShortRangeForce : public ContactModel {
               "fraction of critical damping of a dashpot beside each pair's spring (Kerf's; 0: Peridigm's elastic "
               "contact, 1: critical)",
               0.0, 1.0})
+        .optional_string("Friction Model", "Velocity",
+                         "Velocity (Peridigm's): mu N against the pair's relative tangential velocity; Stick Slip "
+                         "(Kerf's): a tangential spring per pair bounded by mu N, which holds a load below mu N at rest",
+                         {"Velocity", "Stick Slip"})
         .optional_bool("Verbose", false, "accepted for Peridigm decks");
   }
   ShortRangeForce(const Teuchos::ParameterList& p, const std::string& path)
       : radius_(get_double(p, "Contact Radius", path)),
         spring_(get_double(p, "Spring Constant", path)),
         friction_(get_double(p, "Friction Coefficient", path)),
-        damping_(get_double(p, "Damping Ratio", path)) {}
+        damping_(get_double(p, "Damping Ratio", path)),
+        stick_slip_(friction_ > 0.0 && get_string(p, "Friction Model", path) == "Stick Slip") {}
 
   double contact_radius() const override { return radius_; }
-  void add_force(const ContactPoints& pts, const int* offsets, const int* partners, const double* reach,
-                 double* f) const override {
+  int pair_state_size() const override { return stick_slip_ ? 3 : 0; }  // Stick Slip: the elastic slip
+  void add_force(const ContactPoints& pts, const int* offsets, const int* partners, const double* reach, double dt,
+                 double* pair_state, double* f) const override {
     short_range_force::add_force(pts.num_owned, offsets, partners, reach, pts.y, pts.v, pts.volume, pts.horizon,
-                                 pts.density, radius_, spring_, friction_, damping_, f);
+                                 pts.density, radius_, spring_, friction_, damping_, dt,
+                                 stick_slip_ ? pair_state : nullptr, f);
   }
 
  private:
   double radius_, spring_, friction_, damping_;
+  bool stick_slip_;  // Friction Model "Stick Slip" with friction
 };
 
 }  // namespace

@@ -75,7 +75,8 @@ MATERIALS = {"lps": 'Material Model: "Elastic"', "pals": 'Material Model: "Pals"
 
 def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, material="lps", contact_radius=0.6,
          disc_y=0.0, stop_at=None, damping=0.0, disc_friction="Velocity",
-         disc_spin="prescribed", elastic_slip=0.0, safety_factor=0.7, dwell=0.0, contact_damping=0.0):
+         disc_spin="prescribed", elastic_slip=0.0, safety_factor=0.7, dwell=0.0, contact_damping=0.0,
+         fragment_friction=0.5, fragment_friction_model="Velocity"):
     """The deck's text, the disc centre's start x and its travel. disc_y (m) moves the disc's line of
     cut across the block: 0 is midway between two rows of points (an even number of rows). stop_at
     (a fraction of the block's length) ends the run when the disc centre gets there, instead of
@@ -88,7 +89,10 @@ def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, mate
     dwell > 0 (s, with stop_at) stops the disc where stop_at would end the run and holds it there
     for that long (Position X: "X0 + SPEED*min(t, T_STOP)"), so the run ends dwell later: up to
     the stop it is the run without it, step for step. contact_damping > 0 writes the fragments'
-    Short Range Force Damping Ratio (a dashpot beside each pair's spring, that fraction of critical)."""
+    Short Range Force Damping Ratio (a dashpot beside each pair's spring, that fraction of critical).
+    fragment_friction is that model's Friction Coefficient (the template's 0.5 by default), and
+    fragment_friction_model its Friction Model (Velocity, Peridigm's, by default; Stick Slip: a
+    tangential spring per pair bounded by mu N)."""
     v = VARIANTS[variant]
     dx = v["dx"]
     horizon = 3.2 * dx  # the paper's delta / dx (16 mm / 5 mm), kept at every spacing
@@ -133,6 +137,11 @@ def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, mate
         text = insert_after(text, "      Rolling: true\n", "      Free Spin: true\n      Moment of Inertia: %g\n" % DISC_INERTIA)
     if contact_damping > 0.0:  # the fragments' list indents its parameters by 8 (the tools' by 6)
         text = insert_after(text, "        Friction Coefficient: 0.5\n", "        Damping Ratio: %.6g\n" % contact_damping)
+    fragments_friction_line = "        Friction Coefficient: %s\n" % ("0.5" if fragment_friction == 0.5 else "%.6g" % fragment_friction)
+    if fragment_friction != 0.5:
+        text = replace_line(text, "        Friction Coefficient: 0.5\n", fragments_friction_line)
+    if fragment_friction_model != "Velocity":
+        text = insert_after(text, fragments_friction_line, '        Friction Model: "%s"\n' % fragment_friction_model)
     if damping > 0.0:
         text = insert_after(text, "      Safety Factor: 0.7\n", "      Numerical Damping: %.6g\n" % damping)
     if safety_factor != 0.7:
@@ -247,7 +256,9 @@ def run_one(args, pen, phase):
                             stop_at=args.stop_at, damping=args.numerical_damping,
                             disc_friction=args.disc_friction, disc_spin=args.disc_spin,
                             elastic_slip=args.elastic_slip, safety_factor=args.safety_factor,
-                            dwell=args.dwell / 1000.0, contact_damping=args.contact_damping)
+                            dwell=args.dwell / 1000.0, contact_damping=args.contact_damping,
+                            fragment_friction=args.fragment_friction,
+                            fragment_friction_model=args.fragment_friction_model)
     wall_path = os.path.join(run, "wall_s.txt")  # the run's wall time, kept for a reused run's sweep row
     rows = finished(run, text, travel / args.speed + args.dwell / 1000.0) if args.reuse else None
     if rows is not None:
@@ -462,6 +473,13 @@ def main():
                    help="the fragments' Short Range Force Damping Ratio: a dashpot beside each pair's spring, ZETA "
                         "times critical (0 <= ZETA <= 1; default 0, Peridigm's elastic contact), so freed points stop "
                         "rattling")
+    a.add_argument("--fragment-friction", type=float, default=0.5, metavar="MU",
+                   help="the fragments' Short Range Force Friction Coefficient (default 0.5): the friction between "
+                        "points whose bond broke")
+    a.add_argument("--fragment-friction-model", default="Velocity", choices=["Velocity", "Stick Slip"],
+                   help="the fragments' Short Range Force Friction Model: Velocity (default, Peridigm's: mu N against "
+                        "the pair's relative velocity, which creeps under a load below mu N) or Stick Slip (a "
+                        "tangential spring per pair bounded by mu N, which holds it)")
     a.add_argument("--disc-friction", default="Velocity", choices=["Velocity", "Stick Slip"],
                    help="the disc's Friction Model: Velocity (default; rate-dependent at slow sliding) or Stick Slip "
                         "(a penalty on the tangential slip bounded by mu N: rate-independent)")
@@ -488,6 +506,8 @@ def main():
         a.error("--numerical-damping %g: expected a fraction of the velocity per step in [0, 1)" % args.numerical_damping)
     if not 0.0 <= args.contact_damping <= 1.0:
         a.error("--contact-damping %g: expected a fraction of critical damping in [0, 1]" % args.contact_damping)
+    if args.fragment_friction < 0.0:
+        a.error("--fragment-friction %g: expected a friction coefficient >= 0" % args.fragment_friction)
     if args.elastic_slip < 0.0 or (args.elastic_slip > 0.0 and args.disc_friction != "Stick Slip"):
         a.error("--elastic-slip %g: expected a fraction of dx >= 0, and only with --disc-friction \"Stick Slip\""
                 % args.elastic_slip)

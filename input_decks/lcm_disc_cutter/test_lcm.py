@@ -98,6 +98,31 @@ class Decks(unittest.TestCase):
         self.assertEqual(r.returncode, 2)
         self.assertIn("--contact-damping 1.5: expected a fraction of critical damping", r.stderr)
 
+    def test_fragment_friction_changes_the_fragments_coefficient_only(self):
+        statements = lambda text: [l for l in text.splitlines() if not l.startswith("#")]
+        plain = statements(lcm.deck(*self.ARGS)[0])
+        text = lcm.deck(*self.ARGS, fragment_friction=0.0, contact_damping=0.5)[0]
+        changed = [l for l in statements(text) if l not in plain]
+        self.assertEqual(changed, ["        Friction Coefficient: 0", "        Damping Ratio: 0.5"])
+        fragments = text[text.index("      Fragments:"):text.index("    Interactions:")]
+        self.assertIn("        Friction Coefficient: 0\n", fragments)
+        self.assertEqual(text.count("Friction Coefficient: 0.5"), plain.count("      Friction Coefficient: 0.5"))
+        r = subprocess.run([sys.executable, os.path.join(HERE, "lcm.py"), "--variant", "tiny", "--fragment-friction", "-1",
+                            "--out", tempfile.mkdtemp()], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("--fragment-friction -1: expected a friction coefficient >= 0", r.stderr)
+
+    def test_fragment_friction_model_goes_to_the_fragments_model_only(self):
+        statements = lambda text: [l for l in text.splitlines() if not l.startswith("#")]
+        plain = statements(lcm.deck(*self.ARGS)[0])
+        text = lcm.deck(*self.ARGS, fragment_friction_model="Stick Slip", contact_damping=0.5)[0]
+        self.assertEqual([l for l in statements(text) if l not in plain],
+                         ['        Friction Model: "Stick Slip"', "        Damping Ratio: 0.5"])
+        fragments = text[text.index("      Fragments:"):text.index("    Interactions:")]
+        self.assertIn('        Friction Coefficient: 0.5\n        Friction Model: "Stick Slip"\n', fragments)
+        other = lcm.deck(*self.ARGS, fragment_friction=0.3, fragment_friction_model="Stick Slip")[0]
+        self.assertIn('        Friction Coefficient: 0.3\n        Friction Model: "Stick Slip"\n', other)
+
     def test_disc_friction_names_the_model_on_the_disc_only(self):
         statements = lambda text: [l for l in text.splitlines() if not l.startswith("#")]
         plain = statements(lcm.deck(*self.ARGS)[0])

@@ -1,6 +1,7 @@
 # Serial and parallel runs of the same deck must agree to round-off. Summation order differs
 # between partitions, and the dynamics amplify the last bits a little over the run: relative
-# 1e-7 with floors well below each variable's scale. (cubes_damped: the cubes barely change volume
+# 1e-7 with floors well below each variable's scale. (cubes_damped, and cubes_stick through a link
+# to this file: the cubes barely change volume
 # away from the impact, where the dilatation is round-off of 0, so its floor is 1e-12; and 1e-7
 # relative, as the displacements: the impact amplifies the last bits.)
 COORDINATES absolute 0.0

@@ -199,12 +199,28 @@ EOF
     done
     (cd ref && run 1 perforation.xml) || fail "reference run"
     cd run
-    sed -i 's#name="Final Time" type="double" value="7.0e-2"#name="Final Time" type="double" value="3.5e-2"#' perforation.xml
     run 1 perforation.xml || fail "first half"
     sed -i 's#name="Final Time" type="double" value="3.5e-2"#name="Final Time" type="double" value="7.0e-2"#' perforation.xml
     run 1 perforation.xml 2> second.log || { cat second.log; fail "second half"; }
     grep -q "resuming from perforation.restart/checkpoint-" second.log || { cat second.log; fail "did not resume"; }
     same ../ref/Contact_Perforation.e Contact_Perforation.e
+    # A contact model that keeps a history per pair (friction "Stick Slip": each pair's slip),
+    # which checkpoints do not hold yet, must refuse to resume, naming the model, rather than
+    # resume with the slips forgotten.
+    cd .. && mkdir -p stick && cp "$src/Contact_Perforation.g" stick/ && cd stick
+    stick='<Parameter name="Friction Coefficient" type="double" value="0.3"/><Parameter name="Friction Model" type="string" value="Stick Slip"/>'
+    sed -e "s#\(<Parameter name=\"Spring Constant\" type=\"double\" value=\"1950.0e3\"/>\)#\1$stick#" \
+        -e 's#name="Final Time" type="double" value="7.0e-2"#name="Final Time" type="double" value="3.5e-2"#' \
+        ../run/perforation.xml > perforation.xml
+    grep -q "Stick Slip" perforation.xml || fail "the Stick Slip deck was not written"
+    run 1 perforation.xml || fail "Stick Slip: first half"
+    sed -i 's#name="Final Time" type="double" value="3.5e-2"#name="Final Time" type="double" value="7.0e-2"#' perforation.xml
+    run 1 perforation.xml 2> refused.log
+    rc=$?
+    cat refused.log
+    [ $rc -eq 2 ] || fail "Stick Slip: resuming should be refused with exit code 2, got $rc"
+    grep -q "Contact/Models/My Contact Model: .*history per contact pair.*not supported yet" refused.log ||
+      fail "Stick Slip: the refusal does not name the model and why"
     ;;
   implicit)
     # QuasiStatic: the first half is 10 of the 20 load steps (the same load-step size).

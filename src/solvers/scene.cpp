@@ -82,7 +82,7 @@ void Scene::evaluate_internal_force(double dt, bool update_damage) {
     for (const auto& name : summed_fields) halo->sum_into_owners(fields.get(name), fields.spec(name).components);
   if (contact || tools) {
     double* fc = fields.get("Contact_Force_Density");
-    if (contact) contact->compute(*this, broken > 0);  // sets Contact_Force_Density
+    if (contact) contact->compute(*this, broken > 0, dt);  // sets Contact_Force_Density
     else std::fill(fc, fc + 3 * static_cast<size_t>(dec.num_owned), 0.0);
     if (tools) tools->add_force(*this, time, dt, fc);
   }

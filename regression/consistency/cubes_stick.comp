@@ -1,0 +1,1 @@
+cubes_damped.comp
