@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <unordered_map>
 
 namespace kerf {
 
@@ -138,7 +139,7 @@ Contact::Contact(Teuchos::ParameterList& list, const std::string& path, const Po
       throw DeckError(join_path(mpath, "Contact Model"), "unknown contact model '" + type + "'" +
                                                              did_you_mean_hint(type, Registry<ContactModel>::instance().names()));
     entry->spec().check(m, mpath);
-    models_.push_back({name, mpath, entry->make(m, mpath)});
+    models_.push_back({name, entry->make(m, mpath)});
     model_names.push_back(name);
   }
   if (models_.empty()) throw DeckError(models_path, "no contact model defined");
@@ -215,13 +216,75 @@ Contact::~Contact() = default;
 
 void Contact::bind(Scene& s) {
   num_owned_ = s.dec.num_owned;
+  owned_cloud_.assign(s.dec.cloud_index.begin(), s.dec.cloud_index.begin() + num_owned_);
   y_at_build_.assign(3 * static_cast<size_t>(num_owned_), 0.0);
 }
 
-std::string Contact::pair_state_model() const {
-  for (const auto& m : models_)
-    if (m.model->pair_state_size() > 0) return m.path;
-  return "";
+int Contact::pair_state_width() const {
+  int width = 0;
+  for (const auto& m : models_) width = std::max(width, m.model->pair_state_size());
+  return width;
+}
+
+void Contact::pair_states(std::vector<int>& model, std::vector<long long>& points, std::vector<double>& state) const {
+  model.clear(), points.clear(), state.clear();
+  const size_t width = static_cast<size_t>(pair_state_width());
+  for (size_t m = 0; m < models_.size(); ++m) {
+    const size_t size = static_cast<size_t>(models_[m].model->pair_state_size());
+    if (size == 0) continue;
+    // Before the first build of a resumed run the histories are still the checkpoint's.
+    const bool pending = !built_;
+    if (pending && resumed_.empty()) continue;
+    const std::vector<int>& offsets = pending ? resumed_[m].offsets : offsets_[m];
+    for (int i = 0; i < num_owned_; ++i)
+      for (int k = offsets[i]; k < offsets[i + 1]; ++k) {
+        const double* g = (pending ? resumed_[m].state : pair_state_[m]).data() + size * k;
+        if (std::all_of(g, g + size, [](double x) { return x == 0.0; })) continue;
+        model.push_back(static_cast<int>(m));
+        points.push_back(owned_cloud_[i]);
+        if (pending) {
+          points.push_back(resumed_[m].partners[k]);
+        } else {
+          const int j = partners_[m][k];
+          points.push_back(j < num_owned_ ? owned_cloud_[j] : ghost_cloud_[j - num_owned_]);
+        }
+        state.insert(state.end(), g, g + size);
+        state.insert(state.end(), width - size, 0.0);
+      }
+  }
+}
+
+void Contact::resume_pair_states(const std::vector<int>& model, const std::vector<long long>& points,
+                                 const std::vector<double>& state) {
+  const size_t width = static_cast<size_t>(pair_state_width());
+  std::unordered_map<long long, int> local;
+  for (int i = 0; i < num_owned_; ++i) local[owned_cloud_[i]] = i;
+  resumed_.assign(models_.size(), {});
+  for (auto& h : resumed_) h.offsets.assign(num_owned_ + 1, 0);
+  // This rank's records, in file order (by model, point, partner: each point's partners ascend),
+  // each placed in its point's slot of the local order.
+  std::vector<std::pair<size_t, int>> mine;  // (record, local point)
+  for (size_t r = 0; r < model.size(); ++r) {
+    const auto it = local.find(points[2 * r]);
+    if (it == local.end()) continue;
+    mine.emplace_back(r, it->second);
+    ++resumed_[model[r]].offsets[it->second + 1];
+  }
+  std::vector<std::vector<int>> next(models_.size());
+  for (size_t m = 0; m < models_.size(); ++m) {
+    PairHistory& h = resumed_[m];
+    std::partial_sum(h.offsets.begin(), h.offsets.end(), h.offsets.begin());
+    h.partners.resize(h.offsets.back());
+    h.state.resize(h.offsets.back() * static_cast<size_t>(models_[m].model->pair_state_size()));
+    next[m].assign(h.offsets.begin(), h.offsets.end() - 1);
+  }
+  for (const auto& [r, i] : mine) {
+    PairHistory& h = resumed_[model[r]];
+    const size_t size = static_cast<size_t>(models_[model[r]].model->pair_state_size());
+    const int k = next[model[r]][i]++;
+    h.partners[k] = points[2 * r + 1];
+    std::copy(state.begin() + width * r, state.begin() + width * r + size, h.state.begin() + size * k);
+  }
 }
 
 void Contact::rebuild(Scene& s) {
@@ -230,20 +293,21 @@ void Contact::rebuild(Scene& s) {
   const double* y = s.fields.get(field::current_position);
   const int owned = s.dec.num_owned;
   const size_t nm = models_.size();
-  // The old lists of the models that keep pair state, their partners as cloud indices (the
-  // ghosts' local indices change with the build), to carry each pair's state over below.
+  // The pair histories to carry over below: the old lists' (their partners as cloud indices,
+  // since the ghosts' local indices change with the build), or at a resumed run's first build
+  // the checkpoint's.
   auto cloud_of_local = [&](int local) {
     return local < owned ? s.dec.cloud_index[local] : ghost_cloud_[local - owned];
   };
-  std::vector<std::vector<int>> old_offsets(nm);
-  std::vector<std::vector<long long>> old_partners(nm);
-  std::vector<std::vector<double>> old_state(nm);
+  std::vector<PairHistory> carried(nm);
+  if (!built_) carried.swap(resumed_);
   for (size_t m = 0; m < nm && built_; ++m)
     if (models_[m].model->pair_state_size() > 0) {
-      old_offsets[m].swap(offsets_[m]);
-      old_state[m].swap(pair_state_[m]);
-      for (const int local : partners_[m]) old_partners[m].push_back(cloud_of_local(local));
+      carried[m].offsets.swap(offsets_[m]);
+      carried[m].state.swap(pair_state_[m]);
+      for (const int local : partners_[m]) carried[m].partners.push_back(cloud_of_local(local));
     }
+  carried.resize(nm);
   // Every rank needs the current positions of the contact points near its own: gathered whole
   // (simple and exact; the cost is one allgather per rebuild).
   std::vector<long long> cloud_of;  // gathered point -> cloud index
@@ -348,16 +412,16 @@ void Contact::rebuild(Scene& s) {
   for (size_t m = 0; m < nm; ++m) {
     const size_t size = static_cast<size_t>(models_[m].model->pair_state_size());
     pair_state_[m].assign(size * partners_[m].size(), 0.0);
-    if (size == 0 || old_offsets[m].empty()) continue;
+    const PairHistory& old = carried[m];
+    if (size == 0 || old.offsets.empty()) continue;
     for (int i = 0; i < owned; ++i) {
-      int o = old_offsets[m][i];
-      const int o_end = old_offsets[m][i + 1];
+      int o = old.offsets[i];
+      const int o_end = old.offsets[i + 1];
       for (int k = offsets_[m][i]; k < offsets_[m][i + 1] && o < o_end; ++k) {
         const long long c = cloud_of_local(partners_[m][k]);
-        while (o < o_end && old_partners[m][o] < c) ++o;
-        if (o < o_end && old_partners[m][o] == c)
-          std::copy(old_state[m].begin() + size * o, old_state[m].begin() + size * (o + 1),
-                    pair_state_[m].begin() + size * k);
+        while (o < o_end && old.partners[o] < c) ++o;
+        if (o < o_end && old.partners[o] == c)
+          std::copy(old.state.begin() + size * o, old.state.begin() + size * (o + 1), pair_state_[m].begin() + size * k);
       }
     }
   }

@@ -18,8 +18,8 @@
 // depend on when the list was built. Each point's partners are kept in cloud order, so the
 // forces are also the same on any rank count and after a restart. A model's pair history
 // (ContactModel::pair_state_size) lives beside the list and moves with its pair when the list is
-// rebuilt, so it does not depend on when the list was built either; checkpoints do not hold it
-// yet, so a run with such a model does not resume (Simulation refuses).
+// rebuilt, so it does not depend on when the list was built either; checkpoints hold it by pair
+// (pair_states, resume_pair_states), so a resumed run goes on with it.
 #include "contact/contact_model.hpp"
 #include "discretization/point_cloud.hpp"
 
@@ -48,8 +48,16 @@ class Contact {
   // rebuilt if one of them was within the search radius at the last build). dt: the explicit
   // step this evaluation advances the models' pair histories by (0: a static evaluation).
   void compute(Scene& scene, bool bonds_broke, double dt);
-  // The deck path of the first model that keeps a history per pair, or "" (none does).
-  std::string pair_state_model() const;
+  // Checkpoints. The most doubles of history any model keeps per pair (0: none keeps any).
+  int pair_state_width() const;
+  // This rank's listed pairs whose history is not all zero (a new pair's): per record its model,
+  // its point and partner as cloud indices (2 per record) and pair_state_width() doubles.
+  void pair_states(std::vector<int>& model, std::vector<long long>& points, std::vector<double>& state) const;
+  // Before the first list build of a resumed run: records as pair_states gives them, of every
+  // rank, in (model, point, partner) order; this rank keeps its own points' and the build hands
+  // them to the pairs it lists.
+  void resume_pair_states(const std::vector<int>& model, const std::vector<long long>& points,
+                          const std::vector<double>& state);
 
   double search_radius() const { return search_radius_; }
   // Figures for the run summary.
@@ -61,7 +69,7 @@ class Contact {
 
  private:
   struct Model {
-    std::string name, path;
+    std::string name;
     std::unique_ptr<ContactModel> model;
   };
   void rebuild(Scene& scene);
@@ -83,6 +91,15 @@ class Contact {
   std::vector<std::vector<int>> offsets_, partners_;
   std::vector<std::vector<double>> reach_;  // per pair: |xi| of a broken bond, else +infinity
   std::vector<std::vector<double>> pair_state_;  // per model, pair_state_size() doubles a pair
+  // A model's pair histories keyed by the pairs' points: offsets over owned points, each point's
+  // partners as cloud indices in ascending order, pair_state_size() doubles each.
+  struct PairHistory {
+    std::vector<int> offsets;
+    std::vector<long long> partners;
+    std::vector<double> state;
+  };
+  std::vector<PairHistory> resumed_;  // per model, from a checkpoint, until the first build
+  std::vector<long long> owned_cloud_;  // the owned points' cloud indices
   std::vector<double> force_;        // contact force density of the contact points (3 each)
   std::vector<double> y_at_build_;   // owned positions when the list was built
   // Touch: the owned points' intact bonds shorter than the search radius at the build (their

@@ -191,6 +191,7 @@ foreach(scenario split interrupt terminate kill_loop ranks corrupt refuse minute
   set_tests_properties(${test} PROPERTIES LABELS "regression;restart" TIMEOUT 600)
 endforeach()
 set_tests_properties(regression.restart.ranks PROPERTIES PROCESSORS 3)
+set_tests_properties(regression.restart.contact PROPERTIES PROCESSORS 2)
 
 # Contact holds: two cubes closing at up to 250 m/s never pass through each other (faster speeds
 # are reported, not asserted).

@@ -12,7 +12,8 @@
 #   corrupt      the newest checkpoint truncated / damaged: the previous one is used
 #   refuse       checkpoints of another deck, mesh or format version are refused, naming which
 #   minutes      a wall-clock interval writes checkpoints
-#   contact      Peridigm's Contact_Perforation (contact + damage) split in two halves
+#   contact      Peridigm's Contact_Perforation (contact + damage) split in two halves; and with
+#                Stick Slip friction (a history per contact pair), serial and on 2 ranks
 #   implicit     Peridigm's Compression_QS_3x2x2 (QuasiStatic) and CompressionImplicit_2x1x1
 #                (Implicit) split in two halves
 #   rerun        rerunning a finished deck does nothing; --fresh starts over
@@ -199,28 +200,39 @@ EOF
     done
     (cd ref && run 1 perforation.xml) || fail "reference run"
     cd run
+    sed -i 's#name="Final Time" type="double" value="7.0e-2"#name="Final Time" type="double" value="3.5e-2"#' perforation.xml
     run 1 perforation.xml || fail "first half"
     sed -i 's#name="Final Time" type="double" value="3.5e-2"#name="Final Time" type="double" value="7.0e-2"#' perforation.xml
     run 1 perforation.xml 2> second.log || { cat second.log; fail "second half"; }
     grep -q "resuming from perforation.restart/checkpoint-" second.log || { cat second.log; fail "did not resume"; }
     same ../ref/Contact_Perforation.e Contact_Perforation.e
-    # A contact model that keeps a history per pair (friction "Stick Slip": each pair's slip),
-    # which checkpoints do not hold yet, must refuse to resume, naming the model, rather than
-    # resume with the slips forgotten.
-    cd .. && mkdir -p stick && cp "$src/Contact_Perforation.g" stick/ && cd stick
-    stick='<Parameter name="Friction Coefficient" type="double" value="0.3"/><Parameter name="Friction Model" type="string" value="Stick Slip"/>'
-    sed -e "s#\(<Parameter name=\"Spring Constant\" type=\"double\" value=\"1950.0e3\"/>\)#\1$stick#" \
-        -e 's#name="Final Time" type="double" value="7.0e-2"#name="Final Time" type="double" value="3.5e-2"#' \
-        ../run/perforation.xml > perforation.xml
-    grep -q "Stick Slip" perforation.xml || fail "the Stick Slip deck was not written"
-    run 1 perforation.xml || fail "Stick Slip: first half"
-    sed -i 's#name="Final Time" type="double" value="3.5e-2"#name="Final Time" type="double" value="7.0e-2"#' perforation.xml
-    run 1 perforation.xml 2> refused.log
-    rc=$?
-    cat refused.log
-    [ $rc -eq 2 ] || fail "Stick Slip: resuming should be refused with exit code 2, got $rc"
-    grep -q "Contact/Models/My Contact Model: .*history per contact pair.*not supported yet" refused.log ||
-      fail "Stick Slip: the refusal does not name the model and why"
+    # A contact model that keeps a history per pair (friction "Stick Slip": each pair's elastic
+    # slip): the checkpoint holds the slips by pair, so the split run equals the uninterrupted
+    # one bit for bit, on 1 rank and on 2 (each rank takes its own points' slips from the file).
+    # The split is at 1.5e-2, while the projectile is in contact (at 3.5e-2 it touches nothing).
+    cd .. && stick='<Parameter name="Friction Coefficient" type="double" value="0.3"/><Parameter name="Friction Model" type="string" value="Stick Slip"/>'
+    for d in stick_ref stick_ref2 stick_run stick_ranks; do
+      mkdir -p $d && cp "$src/Contact_Perforation.g" $d/
+      sed "s#\(<Parameter name=\"Spring Constant\" type=\"double\" value=\"1950.0e3\"/>\)#\1$stick#" ref/perforation.xml > $d/perforation.xml
+      grep -q "Stick Slip" $d/perforation.xml || fail "the Stick Slip deck was not written"
+    done
+    (cd stick_ref && run 1 perforation.xml) || fail "Stick Slip: reference run"
+    (cd stick_ref2 && run 2 perforation.xml) || fail "Stick Slip: reference run on 2 ranks"
+    for d in stick_run stick_ranks; do
+      np=1; [ $d = stick_ranks ] && np=2
+      (cd $d && sed -i 's#name="Final Time" type="double" value="7.0e-2"#name="Final Time" type="double" value="1.5e-2"#' perforation.xml &&
+        run $np perforation.xml) || fail "Stick Slip: first part on $np ranks"
+      ncdump -h $d/perforation.restart/$(ls $d/perforation.restart | tail -1) | grep -q "contact_pairs = " ||
+        fail "Stick Slip: the checkpoint holds no contact pair history"
+      (cd $d && sed -i 's#name="Final Time" type="double" value="1.5e-2"#name="Final Time" type="double" value="7.0e-2"#' perforation.xml &&
+        run $np perforation.xml 2> second.log) || { cat $d/second.log; fail "Stick Slip: second part"; }
+      grep -q "resuming from perforation.restart/checkpoint-" $d/second.log || { cat $d/second.log; fail "Stick Slip: did not resume"; }
+    done
+    same stick_ref/Contact_Perforation.e stick_run/Contact_Perforation.e
+    same stick_ref2/Contact_Perforation.e stick_ranks/Contact_Perforation.e
+    # the slips matter: without friction the run differs
+    "$kerf_diff" -f "$here/exact.comp" ref/Contact_Perforation.e stick_ref/Contact_Perforation.e > /dev/null &&
+      fail "Stick Slip friction changed nothing in Contact_Perforation"
     ;;
   implicit)
     # QuasiStatic: the first half is 10 of the 20 load steps (the same load-step size).

@@ -633,11 +633,6 @@ void Simulation::setup() {
       throw DeckError(join_path(solvers_[at.solver_index].path, "Final Time"),
                       "the checkpoint " + resume_->file + " is at time " + format_number(at.time) +
                           ", after this Final Time " + format_number(solvers_[at.solver_index].final_time));
-    const std::string history = scene_->contact ? scene_->contact->pair_state_model() : "";
-    if (!history.empty())
-      throw DeckError(history, "this contact model keeps a history per contact pair (Friction Model \"Stick Slip\") "
-                               "that checkpoints do not hold yet, so the run cannot resume from " + resume_->file +
-                               " (not supported yet); start it over with --fresh");
     restore_checkpoint(resume_->file, *scene_);
     if (rank_ == 0)  // even when quiet: a resumed run must say so
       std::fprintf(stderr, "kerf: resuming from %s (step %d, time %s, written on %d rank%s)\n", resume_->file.c_str(),

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <numeric>
 #include <sstream>
+#include <tuple>
 
 namespace kerf {
 
@@ -185,6 +186,49 @@ void write_checkpoint(const std::string& file, const Scene& s, const RunPosition
     for (long long k = 0; k < total_bonds; ++k) out[bond_target[k]] = gathered[k];
   };
 
+  // Contact pairs' histories (contact/contact.hpp): every rank's records, on rank 0 in (model,
+  // point, partner) order, so the file does not depend on the rank count.
+  const int pair_width = s.contact ? s.contact->pair_state_width() : 0;
+  std::vector<int> pair_model, pair_points;  // rank 0: per record; its point and partner (2 each)
+  std::vector<double> pair_state;            // rank 0: pair_width per record
+  long long total_pairs = 0;
+  if (pair_width > 0) {
+    std::vector<int> model;
+    std::vector<long long> points;
+    std::vector<double> state;
+    s.contact->pair_states(model, points, state);
+    const int n = static_cast<int>(model.size());
+    std::vector<int> n_of_rank(s.num_ranks);
+    MPI_Gather(&n, 1, MPI_INT, n_of_rank.data(), 1, MPI_INT, 0, s.comm);
+    auto gather_records = [&](const auto& mine, int per, MPI_Datatype type) {
+      std::vector<std::decay_t<decltype(mine[0])>> all;
+      std::vector<int> c(s.num_ranks), d(s.num_ranks, 0);
+      for (int r = 0; r < s.num_ranks; ++r) c[r] = n_of_rank[r] * per;
+      std::partial_sum(c.begin(), c.end() - 1, d.begin() + 1);
+      if (s.rank == 0) all.resize(static_cast<size_t>(d.back() + c.back()));
+      MPI_Gatherv(mine.data(), n * per, type, all.data(), c.data(), d.data(), type, 0, s.comm);
+      return all;
+    };
+    const std::vector<int> all_model = gather_records(model, 1, MPI_INT);
+    const std::vector<long long> all_points = gather_records(points, 2, MPI_LONG_LONG);
+    const std::vector<double> all_state = gather_records(state, pair_width, MPI_DOUBLE);
+    if (s.rank == 0) {
+      std::vector<size_t> order(all_model.size());
+      std::iota(order.begin(), order.end(), size_t{0});
+      std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+        return std::make_tuple(all_model[a], all_points[2 * a], all_points[2 * a + 1]) <
+               std::make_tuple(all_model[b], all_points[2 * b], all_points[2 * b + 1]);
+      });
+      for (const size_t r : order) {
+        pair_model.push_back(all_model[r]);
+        pair_points.push_back(static_cast<int>(all_points[2 * r]));
+        pair_points.push_back(static_cast<int>(all_points[2 * r + 1]));
+        pair_state.insert(pair_state.end(), all_state.begin() + pair_width * r, all_state.begin() + pair_width * (r + 1));
+      }
+      total_pairs = static_cast<long long>(order.size());
+    }
+  }
+
   const std::vector<std::string> names = f.names();
   const std::vector<std::string> bond_names = f.bond_field_names();
   const std::string tmp = file + ".tmp";
@@ -198,7 +242,7 @@ void write_checkpoint(const std::string& file, const Scene& s, const RunPosition
   };
   std::vector<PointVar> point_vars;
   std::vector<int> bond_vars;
-  int var_count = -1, var_neighbor = -1;
+  int var_count = -1, var_neighbor = -1, var_pair_model = -1, var_pair_points = -1, var_pair_state = -1;
   // Each variable's checksum is known only once its data is gathered: a placeholder of the same
   // length is defined up front and overwritten, so the header never grows and no data moves.
   auto reserve_checksum = [&](int var) {
@@ -265,6 +309,17 @@ void write_checkpoint(const std::string& file, const Scene& s, const RunPosition
         bond_vars.push_back(var);
       }
     }
+    if (total_pairs > 0) {
+      int dims[2] = {-1, -1}, width_dim = -1;
+      nc_write(nc_def_dim(nc.id, "contact_pairs", static_cast<size_t>(total_pairs), &dims[0]), "defining", tmp);
+      nc_write(nc_def_dim(nc.id, "contact_pair_ends", 2, &dims[1]), "defining", tmp);
+      nc_write(nc_def_dim(nc.id, "contact_pair_width", static_cast<size_t>(pair_width), &width_dim), "defining", tmp);
+      nc_write(nc_def_var(nc.id, "contact_pair_model", NC_INT, 1, dims, &var_pair_model), "defining", tmp);
+      nc_write(nc_def_var(nc.id, "contact_pair_points", NC_INT, 2, dims, &var_pair_points), "defining", tmp);
+      const int state_dims[2] = {dims[0], width_dim};
+      nc_write(nc_def_var(nc.id, "contact_pair_state", NC_DOUBLE, 2, state_dims, &var_pair_state), "defining", tmp);
+      for (int var : {var_pair_model, var_pair_points, var_pair_state}) reserve_checksum(var);
+    }
     nc_write(nc_enddef(nc.id), "defining", tmp);
   }
 
@@ -304,6 +359,14 @@ void write_checkpoint(const std::string& file, const Scene& s, const RunPosition
       if (s.rank == 0)
         put(bond_vars[b], values.data(), values.size() * sizeof(float), nc_put_var_float(nc.id, bond_vars[b], values.data()));
     }
+  }
+  if (s.rank == 0 && total_pairs > 0) {
+    put(var_pair_model, pair_model.data(), pair_model.size() * sizeof(int),
+        nc_put_var_int(nc.id, var_pair_model, pair_model.data()));
+    put(var_pair_points, pair_points.data(), pair_points.size() * sizeof(int),
+        nc_put_var_int(nc.id, var_pair_points, pair_points.data()));
+    put(var_pair_state, pair_state.data(), pair_state.size() * sizeof(double),
+        nc_put_var_double(nc.id, var_pair_state, pair_state.data()));
   }
   if (s.rank == 0) {
     const int status = nc_close(nc.id);
@@ -478,6 +541,26 @@ void restore_checkpoint(const std::string& file, Scene& s) {
   for (const auto* required : {&field::displacement, &field::velocity, &field::acceleration, &field::force_density})
     if (std::find(restored.begin(), restored.end(), *required) == restored.end())
       throw CorruptCheckpoint(file + ": no " + *required + " field");
+
+  // Contact pairs' histories (none in the file: every pair starts anew).
+  if (s.contact && s.contact->pair_state_width() > 0) {
+    const size_t width = static_cast<size_t>(s.contact->pair_state_width());
+    std::vector<int> model, ends;
+    std::vector<double> state;
+    int var = -1;
+    if (nc_inq_varid(nc.id, "contact_pair_model", &var) == NC_NOERR) {
+      const size_t n = var_length(nc.id, var, file);
+      model = read_checked<int>(nc.id, var, n, file);
+      int vp = -1, vs = -1;
+      nc_read(nc_inq_varid(nc.id, "contact_pair_points", &vp), "contact_pair_points", file);
+      nc_read(nc_inq_varid(nc.id, "contact_pair_state", &vs), "contact_pair_state", file);
+      if (var_length(nc.id, vp, file) != 2 * n || var_length(nc.id, vs, file) != width * n)
+        throw CorruptCheckpoint(file + ": the contact pairs' histories have the wrong size");
+      ends = read_checked<int>(nc.id, vp, 2 * n, file);
+      state = read_checked<double>(nc.id, vs, width * n, file);
+    }
+    s.contact->resume_pair_states(model, std::vector<long long>(ends.begin(), ends.end()), state);
+  }
 
   // Bonds: match each local bond to the file's by its neighbor (the lists are the same sets; the
   // order is the same unless the rank count changed).

@@ -2,7 +2,8 @@
 // Checkpoints: everything a run needs to continue, in one netCDF file per checkpoint.
 //
 // A checkpoint holds every field of the field store on owned points (both states of two-state
-// fields), every per-bond field keyed by the bond's two points, the run's position (solver list,
+// fields), every per-bond field keyed by the bond's two points, the contact models' histories per
+// pair keyed by the pair's two points (contact/contact.hpp), the run's position (solver list,
 // step, time, time step), how many records each output file had, and fingerprints of the deck's
 // sections and of the mesh. Values are stored in the point cloud's order, not by rank, so a
 // checkpoint written on P ranks is read on any number of ranks. Each variable carries a 64-bit
