@@ -14,6 +14,18 @@ sys.path.insert(0, HERE)
 import lcm  # noqa: E402
 
 
+def statements(text):
+    """A deck's lines without its comments."""
+    return [l for l in text.splitlines() if not l.startswith("#")]
+
+
+def cli_error(*options):
+    """lcm.py's exit code and stderr for a tiny sweep with these options (into a fresh folder)."""
+    r = subprocess.run([sys.executable, os.path.join(HERE, "lcm.py"), "--variant", "tiny", *options,
+                        "--out", os.path.join(tempfile.mkdtemp(), "sweep")], capture_output=True, text=True)
+    return r.returncode, r.stderr
+
+
 def run_of(normal):
     return dict(normal=normal, rolling=[0.1 * x for x in normal], side=0.0, finite=True, wall=1.0, rows=[])
 
@@ -71,14 +83,12 @@ class Decks(unittest.TestCase):
         self.assertNotIn("DISCY", text)
 
     def test_a_later_phase_moves_only_the_disc_across_the_lattice(self):
-        statements = lambda text: [l for l in text.splitlines() if not l.startswith("#")]
         centred = statements(lcm.deck(*self.ARGS)[0])
         moved = statements(lcm.deck(*self.ARGS, disc_y=0.0025)[0])
         self.assertEqual([l for l in moved if l not in centred], ['      Position Y: "0.0025"'])
         self.assertEqual([l for l in centred if l not in moved], [])
 
     def test_numerical_damping_adds_one_solver_line_and_none_by_default(self):
-        statements = lambda text: [l for l in text.splitlines() if not l.startswith("#")]
         plain = statements(lcm.deck(*self.ARGS)[0])
         damped = statements(lcm.deck(*self.ARGS, damping=0.005)[0])
         self.assertEqual([l for l in damped if l not in plain], ["      Numerical Damping: 0.005"])
@@ -86,20 +96,17 @@ class Decks(unittest.TestCase):
         self.assertFalse(any("Numerical Damping" in l for l in plain))
 
     def test_contact_damping_goes_to_the_fragments_model_only(self):
-        statements = lambda text: [l for l in text.splitlines() if not l.startswith("#")]
         plain = statements(lcm.deck(*self.ARGS)[0])
         text = lcm.deck(*self.ARGS, contact_damping=0.5)[0]
         self.assertEqual([l for l in statements(text) if l not in plain], ["        Damping Ratio: 0.5"])
         fragments = text[text.index("      Fragments:"):text.index("    Interactions:")]
         self.assertIn("Damping Ratio: 0.5", fragments)
         self.assertFalse(any("Damping Ratio" in l for l in plain))
-        r = subprocess.run([sys.executable, os.path.join(HERE, "lcm.py"), "--variant", "tiny", "--contact-damping", "1.5",
-                            "--out", tempfile.mkdtemp()], capture_output=True, text=True)
-        self.assertEqual(r.returncode, 2)
-        self.assertIn("--contact-damping 1.5: expected a fraction of critical damping", r.stderr)
+        code, err = cli_error("--contact-damping", "1.5")
+        self.assertEqual(code, 2)
+        self.assertIn("--contact-damping 1.5: expected a fraction of critical damping", err)
 
     def test_fragment_friction_changes_the_fragments_coefficient_only(self):
-        statements = lambda text: [l for l in text.splitlines() if not l.startswith("#")]
         plain = statements(lcm.deck(*self.ARGS)[0])
         text = lcm.deck(*self.ARGS, fragment_friction=0.0, contact_damping=0.5)[0]
         changed = [l for l in statements(text) if l not in plain]
@@ -107,13 +114,11 @@ class Decks(unittest.TestCase):
         fragments = text[text.index("      Fragments:"):text.index("    Interactions:")]
         self.assertIn("        Friction Coefficient: 0\n", fragments)
         self.assertEqual(text.count("Friction Coefficient: 0.5"), plain.count("      Friction Coefficient: 0.5"))
-        r = subprocess.run([sys.executable, os.path.join(HERE, "lcm.py"), "--variant", "tiny", "--fragment-friction", "-1",
-                            "--out", tempfile.mkdtemp()], capture_output=True, text=True)
-        self.assertEqual(r.returncode, 2)
-        self.assertIn("--fragment-friction -1: expected a friction coefficient >= 0", r.stderr)
+        code, err = cli_error("--fragment-friction", "-1")
+        self.assertEqual(code, 2)
+        self.assertIn("--fragment-friction -1: expected a friction coefficient >= 0", err)
 
     def test_fragment_friction_model_goes_to_the_fragments_model_only(self):
-        statements = lambda text: [l for l in text.splitlines() if not l.startswith("#")]
         plain = statements(lcm.deck(*self.ARGS)[0])
         text = lcm.deck(*self.ARGS, fragment_friction_model="Stick Slip", contact_damping=0.5)[0]
         self.assertEqual([l for l in statements(text) if l not in plain],
@@ -124,7 +129,6 @@ class Decks(unittest.TestCase):
         self.assertIn('        Friction Coefficient: 0.3\n        Friction Model: "Stick Slip"\n', other)
 
     def test_disc_friction_names_the_model_on_the_disc_only(self):
-        statements = lambda text: [l for l in text.splitlines() if not l.startswith("#")]
         plain = statements(lcm.deck(*self.ARGS)[0])
         text = lcm.deck(*self.ARGS, disc_friction="Stick Slip")[0]
         self.assertEqual([l for l in statements(text) if l not in plain], ['      Friction Model: "Stick Slip"'])
@@ -135,18 +139,15 @@ class Decks(unittest.TestCase):
         self.assertEqual(free.index("      Free Spin: true"), free.index("      Rolling: true") + 1)
 
     def test_elastic_slip_is_a_fraction_of_dx_after_the_disc_friction_model(self):
-        statements = lambda text: [l for l in text.splitlines() if not l.startswith("#")]
         stick = statements(lcm.deck(*self.ARGS, disc_friction="Stick Slip")[0])
         slip = statements(lcm.deck(*self.ARGS, disc_friction="Stick Slip", elastic_slip=0.05)[0])
         self.assertEqual([l for l in slip if l not in stick], ["      Elastic Slip: 0.00025"])  # 0.05 x 5 mm
         self.assertEqual(slip.index("      Elastic Slip: 0.00025"), slip.index('      Friction Model: "Stick Slip"') + 1)
-        r = subprocess.run([sys.executable, os.path.join(HERE, "lcm.py"), "--variant", "tiny", "--elastic-slip", "0.05",
-                            "--out", tempfile.mkdtemp()], capture_output=True, text=True)
-        self.assertEqual(r.returncode, 2)
-        self.assertIn("only with --disc-friction", r.stderr)
+        code, err = cli_error("--elastic-slip", "0.05")
+        self.assertEqual(code, 2)
+        self.assertIn("only with --disc-friction", err)
 
     def test_safety_factor_replaces_only_the_solver_line(self):
-        statements = lambda text: [l for l in text.splitlines() if not l.startswith("#")]
         plain = statements(lcm.deck(*self.ARGS)[0])
         other = statements(lcm.deck(*self.ARGS, safety_factor=0.69)[0])
         self.assertEqual([l for l in other if l not in plain], ["      Safety Factor: 0.69"])
@@ -171,7 +172,6 @@ class Decks(unittest.TestCase):
         self.assertGreater(max(xc), 0.099)
 
     def test_a_dwell_holds_the_disc_where_the_run_would_stop(self):
-        statements = lambda text: [l for l in text.splitlines() if not l.startswith("#")]
         stop, x0, travel = lcm.deck(*self.ARGS, stop_at=0.5)
         dwell, x0_dwell, travel_dwell = lcm.deck(*self.ARGS, stop_at=0.5, dwell=0.01)
         self.assertEqual((x0_dwell, travel_dwell), (x0, travel))
@@ -184,10 +184,9 @@ class Decks(unittest.TestCase):
             got_x0, speed, lx, end = lcm.run_motion(run)
             self.assertEqual((got_x0, speed), (x0, 5.0))
             self.assertAlmostEqual(end, 0.5, places=12)  # the window ends at the stop, not at the final time
-            r = subprocess.run([sys.executable, os.path.join(HERE, "lcm.py"), "--variant", "tiny", "--dwell", "10",
-                                "--out", os.path.join(run, "sweep")], capture_output=True, text=True)
-            self.assertEqual(r.returncode, 2)
-            self.assertIn("only with --stop-at", r.stderr)
+            code, err = cli_error("--dwell", "10")
+            self.assertEqual(code, 2)
+            self.assertIn("only with --stop-at", err)
         # 300 kN while cutting, then 200 and 100 kN over the dwell's two 2 ms blocks (outputs every 0.1 ms)
         rows = [dict(time=repr(k * 1e-4), normal=repr(1000.0 * (300 if k < 100 else 200 if k < 120 else 100)))
                 for k in range(140)]
