@@ -220,6 +220,10 @@ void Contact::bind(Scene& s) {
   y_at_build_.assign(3 * static_cast<size_t>(num_owned_), 0.0);
 }
 
+long long Contact::cloud_of_local(int local) const {
+  return local < num_owned_ ? owned_cloud_[local] : ghost_cloud_[local - num_owned_];
+}
+
 int Contact::pair_state_width() const {
   int width = 0;
   for (const auto& m : models_) width = std::max(width, m.model->pair_state_size());
@@ -236,18 +240,14 @@ void Contact::pair_states(std::vector<int>& model, std::vector<long long>& point
     const bool pending = !built_;
     if (pending && resumed_.empty()) continue;
     const std::vector<int>& offsets = pending ? resumed_[m].offsets : offsets_[m];
+    const std::vector<double>& states = pending ? resumed_[m].state : pair_state_[m];
     for (int i = 0; i < num_owned_; ++i)
       for (int k = offsets[i]; k < offsets[i + 1]; ++k) {
-        const double* g = (pending ? resumed_[m].state : pair_state_[m]).data() + size * k;
+        const double* g = states.data() + size * k;
         if (std::all_of(g, g + size, [](double x) { return x == 0.0; })) continue;
         model.push_back(static_cast<int>(m));
         points.push_back(owned_cloud_[i]);
-        if (pending) {
-          points.push_back(resumed_[m].partners[k]);
-        } else {
-          const int j = partners_[m][k];
-          points.push_back(j < num_owned_ ? owned_cloud_[j] : ghost_cloud_[j - num_owned_]);
-        }
+        points.push_back(pending ? resumed_[m].partners[k] : cloud_of_local(partners_[m][k]));
         state.insert(state.end(), g, g + size);
         state.insert(state.end(), width - size, 0.0);
       }
@@ -296,9 +296,6 @@ void Contact::rebuild(Scene& s) {
   // The pair histories to carry over below: the old lists' (their partners as cloud indices,
   // since the ghosts' local indices change with the build), or at a resumed run's first build
   // the checkpoint's.
-  auto cloud_of_local = [&](int local) {
-    return local < owned ? s.dec.cloud_index[local] : ghost_cloud_[local - owned];
-  };
   std::vector<PairHistory> carried(nm);
   if (!built_) carried.swap(resumed_);
   for (size_t m = 0; m < nm && built_; ++m)

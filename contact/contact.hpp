@@ -73,6 +73,8 @@ class Contact {
     std::unique_ptr<ContactModel> model;
   };
   void rebuild(Scene& scene);
+  // A contact point's cloud index (owned points, then the ghosts of the current list).
+  long long cloud_of_local(int local) const;
 
   std::vector<Model> models_;
   std::vector<int> interaction_;  // [block a * blocks + block b]: model index, -1 none

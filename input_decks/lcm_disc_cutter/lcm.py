@@ -137,7 +137,7 @@ def deck(variant, pen_mm, speed, damage, scaling="fixed", compressive=None, mate
         text = insert_after(text, "      Rolling: true\n", "      Free Spin: true\n      Moment of Inertia: %g\n" % DISC_INERTIA)
     if contact_damping > 0.0:  # the fragments' list indents its parameters by 8 (the tools' by 6)
         text = insert_after(text, "        Friction Coefficient: 0.5\n", "        Damping Ratio: %.6g\n" % contact_damping)
-    fragments_friction_line = "        Friction Coefficient: %s\n" % ("0.5" if fragment_friction == 0.5 else "%.6g" % fragment_friction)
+    fragments_friction_line = "        Friction Coefficient: %.6g\n" % fragment_friction  # "0.5" by default, as the template
     if fragment_friction != 0.5:
         text = replace_line(text, "        Friction Coefficient: 0.5\n", fragments_friction_line)
     if fragment_friction_model != "Velocity":
