@@ -261,8 +261,9 @@ kerf_lcm_test(narrow_coarse --check 600 1200)
 # band [150, 600] kN is around Kerf's own 331 kN on 2 ranks (regression, not physics).
 kerf_lcm_test(narrow_coarse_pals --material pals --check 150 600)
 # The sweep's machinery (input_decks/lcm_disc_cutter/test_lcm.py): the steady window's batch-means
-# standard error, the lattice phases' average and the weighted trend against hand-computed values,
-# the phase's deck, and a tiny sweep at two phases on two jobs that --reuse takes back unrun.
+# standard error, the lattice phases' and draws' averages and the weighted trend against
+# hand-computed values, the phase's deck, a tiny sweep at two phases on two jobs that --reuse
+# takes back unrun, and one at two draws.
 add_test(NAME regression.lcm_disc_cutter.sweep_machinery
          COMMAND bash -c "py=python3; [ -x /usr/bin/python3 ] && py=/usr/bin/python3; KERF='$<TARGET_FILE:kerf>' \"$py\" '${CMAKE_SOURCE_DIR}/input_decks/lcm_disc_cutter/test_lcm.py'")
 set_tests_properties(regression.lcm_disc_cutter.sweep_machinery PROPERTIES LABELS "regression;tools" PROCESSORS 2 TIMEOUT 300)

@@ -5,20 +5,23 @@ cut, and plots them against penetration beside the CSM-model band of ../../../sh
 
   /usr/bin/python3 lcm.py [--variant tiny|coarse|medium|full|narrow-coarse|narrow-medium|narrow-full] [--pen 3 4 6 7] [--speed 5]
                  [--kerf build/kerf] [--np 1] [--jobs 1] [--phases 1] [--reuse] [--out results/coarse]
-                 [--damage tension|tension-compression|none] [--no-plot | --plot-only]
+                 [--damage tension|tension-compression|none] [--draws 1] [--no-plot | --plot-only]
 
 --jobs runs that many penetrations at once; --phases K runs each penetration K times with the disc's
 line of cut moved across the lattice by dx/K and averages them (a lattice-independent mean at a
-coarse spacing); --reuse takes back a run whose folder already holds the same deck and a finished
-force history (a sweep that was stopped goes on where it stopped).
+coarse spacing); --draws N runs each of those N times, draw d at a Safety Factor smaller by
+d * DRAW_STEP (another draw of a chaotic run), and averages them too; --reuse takes back a run whose
+folder already holds the same deck and a finished force history (a sweep that was stopped goes on
+where it stopped).
 
 The plots need Debian's python3-matplotlib (scripts/setup.sh --bench-tools installs it), hence
 /usr/bin/python3 rather than another python3 on the PATH.
 
 Writes OUT/sweep.csv (penetration, mean normal, mean rolling, their standard deviations, the mean
-normal force's standard error by batch means, run time), OUT/lcm_forces.png and
-OUT/lcm_force_time.png; each run's files stay in OUT/p<P>/ (OUT/p<P>-y<k>/ for phase k > 0), and
-it prints the normal force's least-squares slope against penetration.
+normal force's standard error by batch means and, with draws, from the draws' scatter, run time),
+OUT/lcm_forces.png and OUT/lcm_force_time.png; each run's files stay in OUT/p<P>/ (OUT/p<P>-y<k>/ for
+phase k > 0, with -d<d> after it for draw d > 0), and it prints the normal force's least-squares
+slope against penetration.
 """
 import argparse, concurrent.futures, csv, math, os, re, statistics, subprocess, sys, time
 
@@ -192,12 +195,20 @@ def standard_error(means):
     return stats(means)[1] / math.sqrt(len(means)) if len(means) > 1 else float("nan")
 
 
+def mean_error(row):
+    """A sweep row's standard error of the mean normal force: the batch means' or, where the row
+    has draws whose scatter says more, the draws' (a run's mean scatters beyond its own batch
+    means' error: README, "one draw of a spread")."""
+    draw_se = float(row.get("draw_se_kN", "nan"))
+    return max(row["normal_se_kN"], draw_se) if math.isfinite(draw_se) else row["normal_se_kN"]
+
+
 def trend(results):
     """Least-squares slope (kN/mm) of the mean normal force against penetration, weighted by the
-    means' standard errors (1 / se^2), the slope's standard error, and the weighted means of
-    penetration and force that the fitted line passes through."""
+    means' standard errors (1 / se^2, mean_error's), the slope's standard error, and the weighted
+    means of penetration and force that the fitted line passes through."""
     nan = float("nan")
-    pts = [(r["penetration_mm"], r["normal_kN"], r["normal_se_kN"]) for r in results]
+    pts = [(r["penetration_mm"], r["normal_kN"], mean_error(r)) for r in results]
     if len(pts) < 2 or not all(se > 0 for _, _, se in pts):
         return nan, nan, nan, nan
     w = [1 / se ** 2 for _, _, se in pts]
@@ -211,9 +222,21 @@ def trend(results):
     return slope, 1 / math.sqrt(sxx), xm, ym
 
 
-def run_folder(out, pen, phase):
-    """A run's folder: OUT/p<P> for the first lattice phase (as before --phases), OUT/p<P>-y<k> after."""
-    return os.path.join(out, "p%g" % pen if phase == 0 else "p%g-y%d" % (pen, phase))
+def run_folder(out, pen, phase, draw=0):
+    """A run's folder: OUT/p<P> for the first lattice phase (as before --phases), OUT/p<P>-y<k> after;
+    -d<d> appended for draw d > 0 (as before --draws for the first)."""
+    name = "p%g" % pen if phase == 0 else "p%g-y%d" % (pen, phase)
+    return os.path.join(out, name if draw == 0 else "%s-d%d" % (name, draw))
+
+
+# --draws: draw d runs at the Safety Factor less d times this. A step 1.4 % shorter (0.69 for 0.7)
+# changes no physics, but the fragments' chaotic spread makes the force another sample of it.
+DRAW_STEP = 0.01
+
+
+def run_name(pen, phase, draw):
+    """How a run is named in the sweep's lines: "p = 6 mm, phase 1" (", draw 1" for draw d > 0)."""
+    return "p = %g mm, phase %d%s" % (pen, phase, ", draw %d" % draw if draw else "")
 
 
 def finished(run, text, final):
@@ -245,24 +268,25 @@ def say(line):
     sys.stdout.flush()
 
 
-def run_one(args, pen, phase):
-    """Writes and runs (or, with --reuse, takes back) one penetration at one lattice phase; returns
-    its steady-window samples and figures."""
+def run_one(args, pen, phase, draw=0):
+    """Writes and runs (or, with --reuse, takes back) one penetration at one lattice phase, draw
+    `draw` of it; returns its steady-window samples and figures."""
     v = VARIANTS[args.variant]
-    run = run_folder(args.out, pen, phase)
+    run = run_folder(args.out, pen, phase, draw)
+    name = run_name(pen, phase, draw)
     os.makedirs(run, exist_ok=True)
     text, x0, travel = deck(args.variant, pen, args.speed, args.damage, args.stretch_scaling, args.compressive_stretch,
                             args.material, args.contact_radius, disc_y=phase * v["dx"] / args.phases,
                             stop_at=args.stop_at, damping=args.numerical_damping,
                             disc_friction=args.disc_friction, disc_spin=args.disc_spin,
-                            elastic_slip=args.elastic_slip, safety_factor=args.safety_factor,
+                            elastic_slip=args.elastic_slip, safety_factor=args.safety_factor - draw * DRAW_STEP,
                             dwell=args.dwell / 1000.0, contact_damping=args.contact_damping,
                             fragment_friction=args.fragment_friction,
                             fragment_friction_model=args.fragment_friction_model)
     wall_path = os.path.join(run, "wall_s.txt")  # the run's wall time, kept for a reused run's sweep row
     rows = finished(run, text, travel / args.speed + args.dwell / 1000.0) if args.reuse else None
     if rows is not None:
-        say("p = %g mm, phase %d: reusing the finished run in %s" % (pen, phase, run))
+        say("%s: reusing the finished run in %s" % (name, run))
         wall = float("nan")
         if os.path.exists(wall_path):
             with open(wall_path) as f:
@@ -275,7 +299,7 @@ def run_one(args, pen, phase):
         r = subprocess.run(cmd, cwd=run, capture_output=True, text=True)
         wall = round(time.time() - start, 1)  # as kept in wall_s.txt, so a reused run sums the same
         if r.returncode != 0:
-            raise RuntimeError("kerf failed for p = %g mm, phase %d:\n%s" % (pen, phase, r.stderr))
+            raise RuntimeError("kerf failed for %s:\n%s" % (name, r.stderr))
         with open(wall_path, "w") as f:
             f.write("%.1f\n" % wall)
         with open(os.path.join(run, "lcm_Disc.csv")) as f:
@@ -288,14 +312,14 @@ def run_one(args, pen, phase):
     # of several MN that would swamp a mean of a force that is zero by symmetry.
     side = sorted(float(x["side"]) / 1000 for x in s)[len(s) // 2]
     n_mean, n_std = stats(normal)
-    say("p = %g mm, phase %d: normal %.1f +- %.1f kN (standard error %.1f), rolling %.2f kN, side (median) %.2f kN"
-        " (%d samples, %.0f s)" % (pen, phase, n_mean, n_std, standard_error(batch_means(normal)),
+    say("%s: normal %.1f +- %.1f kN (standard error %.1f), rolling %.2f kN, side (median) %.2f kN"
+        " (%d samples, %.0f s)" % (name, n_mean, n_std, standard_error(batch_means(normal)),
                                    stats(rolling)[0], side, len(s), wall))
     if args.dwell > 0:
         last_rows = 2 * v["dx"] / args.speed  # s: the cut's last two rows of points
         cut, blocks = dwell_relaxation(rows, travel / args.speed, last_rows)
-        say("p = %g mm, phase %d: disc stopped at %.2f lx: normal %.1f kN over its last 2 rows (%.1f ms), then %s kN "
-            "over the dwell's %g ms blocks" % (pen, phase, args.stop_at, cut, 1e3 * last_rows,
+        say("%s: disc stopped at %.2f lx: normal %.1f kN over its last 2 rows (%.1f ms), then %s kN "
+            "over the dwell's %g ms blocks" % (name, args.stop_at, cut, 1e3 * last_rows,
                                                ", ".join("%.1f" % b for b in blocks), 1e3 * DWELL_BLOCK))
     return dict(rows=rows, normal=normal, rolling=rolling, side=side, finite=finite, wall=wall)
 
@@ -317,19 +341,38 @@ def dwell_relaxation(rows, t_stop, last):
                                          for k in range(blocks)]
 
 
-def combine(pen, runs):
-    """One penetration's sweep row from its runs at every lattice phase: the mean over the phases
-    of each run's mean, the samples' pooled standard deviation, and the standard error from the
-    runs' batch means together (so the spread between phases counts)."""
-    normal_means = [stats(r["normal"])[0] for r in runs]
+def replicate_error(means):
+    """The standard error of the mean of means[replicate][phase] (every replicate at every phase)
+    from the replicates' scatter about each phase's mean, pooled over the phases; NaN with one
+    replicate."""
+    phases, replicates = len(means[0]), len(means)
+    dof = phases * (replicates - 1)
+    if not dof:
+        return float("nan")
+    centre = [sum(m[j] for m in means) / replicates for j in range(phases)]
+    scatter = sum((m[j] - centre[j]) ** 2 for m in means for j in range(phases))
+    return math.sqrt(scatter / dof / (phases * replicates))
+
+
+def combine(pen, runs, draws=1):
+    """One penetration's sweep row from its runs at every lattice phase (phase by phase, each
+    phase's `draws` draws in a row): the mean over the phases of each phase's mean over its
+    draws, the samples' pooled standard deviation, the standard error from the runs' batch means
+    together (so the spread between phases counts) and, with draws, the standard error from the
+    draws' scatter about each phase's mean (replicate_error)."""
+    means = [stats(r["normal"])[0] for r in runs]
+    phases = len(runs) // draws
+    by_draw = [[means[j * draws + d] for j in range(phases)] for d in range(draws)]  # [draw][phase]
+    normal_means = [sum(m[j] for m in by_draw) / draws for j in range(phases)]
     pooled = lambda key: math.sqrt(sum(stats(r[key])[1] ** 2 for r in runs) / len(runs))
     se = standard_error([m for r in runs for m in batch_means(r["normal"])])
-    return dict(penetration_mm=pen, normal_kN=sum(normal_means) / len(runs), normal_std_kN=pooled("normal"),
+    return dict(penetration_mm=pen, normal_kN=sum(means) / len(runs), normal_std_kN=pooled("normal"),
                 rolling_kN=sum(stats(r["rolling"])[0] for r in runs) / len(runs), rolling_std_kN=pooled("rolling"),
                 side_kN=statistics.median(r["side"] for r in runs), samples=sum(len(r["normal"]) for r in runs),
                 wall_s=round(sum(r["wall"] for r in runs), 1), finite=int(all(r["finite"] for r in runs)),
-                normal_se_kN=se, phases=len(runs),
-                phase_normals_kN=" ".join("%.1f" % m for m in normal_means))
+                normal_se_kN=se, phases=phases,
+                phase_normals_kN=" ".join("%.1f" % m for m in normal_means),
+                draws=draws, draw_se_kN=replicate_error(by_draw))
 
 
 def run_motion(run):
@@ -408,14 +451,12 @@ def speed_change(fast, slow):
             w = [[window(folder, name) for _, name in names] for folder in side]  # [replicate][phase]
             means = [[stats(normal)[0] for normal, _ in phases] for phases in w]
             phase_normals = [sum(m[j] for m in means) / len(means) for j in range(len(names))]
-            scatter = sum((m[j] - phase_normals[j]) ** 2 for m in means for j in range(len(names)))
-            dof = len(names) * (len(side) - 1)
             sides.append(dict(
                 speed=motion[(side[0], names[0][1])][1], replicates=len(side), phase_normals=phase_normals,
                 replicate_normals=means, normal=sum(phase_normals) / len(names),
                 rolling=sum(stats(rolling)[0] for phases in w for _, rolling in phases) / (len(names) * len(side)),
                 se=standard_error([m for phases in w for normal, _ in phases for m in batch_means(normal)]),
-                replicate_se=math.sqrt(scatter / dof / (len(names) * len(side))) if dof else float("nan")))
+                replicate_se=replicate_error(means)))
         f, s = sides
         ratio = s["normal"] / f["normal"]
         error = lambda key: ratio * math.hypot(f[key] / f["normal"], s[key] / s["normal"])
@@ -444,6 +485,10 @@ def main():
     a.add_argument("--phases", type=int, default=1,
                    help="run each penetration with the disc's line of cut at this many positions across the "
                         "lattice (k dx / PHASES, k = 0 .. PHASES-1) and average them")
+    a.add_argument("--draws", type=int, default=1,
+                   help="run each penetration and phase this many times, draw d at the Safety Factor less d x %g "
+                        "(another draw of a chaotic run), and average them; the draws' scatter gives a second "
+                        "standard error" % DRAW_STEP)
     a.add_argument("--stop-at", type=float, default=None, metavar="FRACTION",
                    help="end each run when the disc centre reaches this fraction of the block's length "
                         "(0.25 < FRACTION <= 0.75; the steady window ends there too): a shorter run for a check, "
@@ -500,8 +545,8 @@ def main():
     a.add_argument("--no-plot", action="store_true")
     a.add_argument("--plot-only", action="store_true", help="plot OUT/sweep.csv and the runs' histories again")
     args = a.parse_args()
-    if args.jobs < 1 or args.phases < 1:
-        a.error("--jobs and --phases must be at least 1")
+    if args.jobs < 1 or args.phases < 1 or args.draws < 1:
+        a.error("--jobs, --phases and --draws must be at least 1")
     if not 0.0 <= args.numerical_damping < 1.0:
         a.error("--numerical-damping %g: expected a fraction of the velocity per step in [0, 1)" % args.numerical_damping)
     if not 0.0 <= args.contact_damping <= 1.0:
@@ -513,6 +558,9 @@ def main():
                 % args.elastic_slip)
     if not 0.0 < args.safety_factor <= 1.0:
         a.error("--safety-factor %g: expected a fraction of the stable step in (0, 1]" % args.safety_factor)
+    if args.safety_factor - (args.draws - 1) * DRAW_STEP <= 0.0:
+        a.error("--draws %d: the last draw's Safety Factor %g - %d x %g is not positive"
+                % (args.draws, args.safety_factor, args.draws - 1, DRAW_STEP))
     if args.stop_at is not None and not 0.25 < args.stop_at <= 0.75:
         a.error("--stop-at %g: expected a fraction of the block's length in (0.25, 0.75]" % args.stop_at)
     if args.dwell < 0.0 or (args.dwell > 0.0 and args.stop_at is None):
@@ -529,19 +577,21 @@ def main():
                      for r in results}
         plot(results, histories, out, args, v)
         return
-    tasks = [(pen, phase) for pen in args.pen for phase in range(args.phases)]
+    tasks = [(pen, phase, draw) for pen in args.pen for phase in range(args.phases) for draw in range(args.draws)]
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
         futures = {task: pool.submit(run_one, args, *task) for task in tasks}
         try:
             runs = {task: f.result() for task, f in futures.items()}
         except RuntimeError as e:
             sys.exit(str(e))
-    results = [combine(pen, [runs[(pen, k)] for k in range(args.phases)]) for pen in sorted(args.pen)]
-    histories = {pen: runs[(pen, 0)]["rows"] for pen in args.pen}
+    results = [combine(pen, [runs[(pen, k, d)] for k in range(args.phases) for d in range(args.draws)], args.draws)
+               for pen in sorted(args.pen)]
+    histories = {pen: runs[(pen, 0, 0)]["rows"] for pen in args.pen}
     for r in results:
-        print("p = %g mm: normal %.1f +- %.1f kN (standard error %.1f; phases %s), rolling %.2f +- %.2f kN, "
+        draws = "; %d draws: standard error %.1f" % (r["draws"], r["draw_se_kN"]) if r["draws"] > 1 else ""
+        print("p = %g mm: normal %.1f +- %.1f kN (standard error %.1f; phases %s%s), rolling %.2f +- %.2f kN, "
               "side (median) %.2f kN (%d samples)" % (r["penetration_mm"], r["normal_kN"], r["normal_std_kN"],
-                                                      r["normal_se_kN"], r["phase_normals_kN"], r["rolling_kN"],
+                                                      r["normal_se_kN"], r["phase_normals_kN"], draws, r["rolling_kN"],
                                                       r["rolling_std_kN"], r["side_kN"], r["samples"]), flush=True)
     slope, slope_se = trend(results)[:2]
     if math.isfinite(slope):
@@ -588,10 +638,11 @@ def plot(results, histories, out, args, v):
     ax.errorbar(pens, [r["normal_kN"] for r in results], yerr=[r["normal_std_kN"] for r in results], fmt="none",
                 ecolor="C0", alpha=0.35, lw=4, label="Kerf normal, samples' std")
     if all("normal_se_kN" in r for r in results):  # sweeps written before the standard error have only the std
-        phases = int(results[0].get("phases", 1))
-        ax.errorbar(pens, [r["normal_kN"] for r in results], yerr=[2 * r["normal_se_kN"] for r in results],
+        phases, draws = int(results[0].get("phases", 1)), int(results[0].get("draws", 1))
+        runs = ", ".join(([] if phases == 1 else ["%d lattice phases" % phases]) + ([] if draws == 1 else ["%d draws" % draws]))
+        ax.errorbar(pens, [r["normal_kN"] for r in results], yerr=[2 * mean_error(r) for r in results],
                     fmt="o-", color="C0", capsize=3,
-                    label="Kerf normal, mean +- 2 standard errors" + (" (%d lattice phases)" % phases if phases > 1 else ""))
+                    label="Kerf normal, mean +- 2 standard errors" + (" (%s)" % runs if runs else ""))
         slope, slope_se, xm, ym = trend(results)
         if math.isfinite(slope):
             ends = [min(pens), max(pens)]

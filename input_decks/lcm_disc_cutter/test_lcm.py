@@ -1,9 +1,9 @@
 #!/usr/bin/python3
 """Tests of lcm.py's sweep machinery: the statistics of the steady window (batch-means standard
-error, the phases' combination, the weighted trend, the speed change of sweeps and their
-replicates) against hand-computed values, the lattice phase's deck, the finished-run test behind
---reuse, and (with KERF set to the kerf binary) a tiny sweep at two phases on two jobs that
---reuse then takes back without running kerf again.
+error, the phases' and draws' combination, the weighted trend, the speed change of sweeps and
+their replicates) against hand-computed values, the run folders' names, the lattice phase's deck,
+the finished-run test behind --reuse, and (with KERF set to the kerf binary) a tiny sweep at two
+phases on two jobs that --reuse then takes back without running kerf again, and one at two draws.
 
   KERF=build/kerf /usr/bin/python3 test_lcm.py
 """
@@ -56,6 +56,25 @@ class Statistics(unittest.TestCase):
         self.assertAlmostEqual(row["normal_se_kN"], 50.0 * math.sqrt(16.0 / 15.0) / 4.0, places=12)
         self.assertAlmostEqual(row["rolling_kN"], 15.0, places=12)
 
+    def test_draws_average_within_each_phase_and_count_their_scatter(self):
+        # Phase by phase, each phase's two draws in a row: phase 0 at 100 and 120, phase 1 at 200 and 180.
+        row = lcm.combine(6.0, [run_of([100.0] * 80), run_of([120.0] * 80), run_of([200.0] * 80),
+                                run_of([180.0] * 80)], draws=2)
+        self.assertEqual(row["normal_kN"], 150.0)
+        self.assertEqual((row["phases"], row["draws"]), (2, 2))
+        self.assertEqual(row["phase_normals_kN"], "110.0 190.0")
+        self.assertEqual(row["samples"], 320)
+        # Each draw 10 kN from its phase's mean: 4 x 100 over 2 (phases) x 1 degrees of freedom = 200,
+        # over 4 runs: sqrt(50).
+        self.assertAlmostEqual(row["draw_se_kN"], math.sqrt(50.0), places=12)
+        self.assertTrue(math.isnan(lcm.combine(6.0, [run_of([100.0] * 80)])["draw_se_kN"]))
+
+    def test_the_error_of_a_mean_is_the_larger_of_batch_means_and_draws(self):
+        self.assertEqual(lcm.mean_error(dict(normal_se_kN=3.0)), 3.0)  # sweeps written before --draws
+        self.assertEqual(lcm.mean_error(dict(normal_se_kN=3.0, draw_se_kN=float("nan"))), 3.0)
+        self.assertEqual(lcm.mean_error(dict(normal_se_kN=3.0, draw_se_kN=7.0)), 7.0)
+        self.assertEqual(lcm.mean_error(dict(normal_se_kN=3.0, draw_se_kN=2.0)), 3.0)
+
     def test_trend_of_an_exact_line(self):
         rows = [dict(penetration_mm=p, normal_kN=100.0 + 10.0 * p, normal_se_kN=5.0) for p in (3, 4, 6, 7)]
         slope, slope_se, p_mean, f_mean = lcm.trend(rows)
@@ -70,6 +89,22 @@ class Statistics(unittest.TestCase):
         rows = [dict(penetration_mm=p, normal_kN=100.0 + 10.0 * p, normal_se_kN=1.0) for p in (3, 4, 6)]
         rows.append(dict(penetration_mm=7, normal_kN=0.0, normal_se_kN=1000.0))
         self.assertAlmostEqual(lcm.trend(rows)[0], 10.0, delta=0.01)
+
+
+class Folders(unittest.TestCase):
+    def test_phases_then_draws_name_the_run_folders(self):
+        self.assertEqual(lcm.run_folder("out", 6, 0), os.path.join("out", "p6"))
+        self.assertEqual(lcm.run_folder("out", 6, 1), os.path.join("out", "p6-y1"))
+        self.assertEqual(lcm.run_folder("out", 6, 0, 2), os.path.join("out", "p6-d2"))
+        self.assertEqual(lcm.run_folder("out", 6.5, 1, 1), os.path.join("out", "p6.5-y1-d1"))
+
+    def test_draws_need_a_positive_last_safety_factor(self):
+        code, err = cli_error("--draws", "0")
+        self.assertEqual(code, 2)
+        self.assertIn("--draws must be at least 1", err)
+        code, err = cli_error("--safety-factor", "0.05", "--draws", "6")
+        self.assertEqual(code, 2)
+        self.assertIn("--draws 6: the last draw's Safety Factor 0.05 - 5 x 0.01 is not positive", err)
 
 
 class Decks(unittest.TestCase):
@@ -351,6 +386,31 @@ class TinySweep(unittest.TestCase):
             self.assertEqual(again.stdout.count("reusing the finished run"), 2)
             with open(os.path.join(out, "sweep.csv")) as f:
                 self.assertEqual(f.read(), sweep)
+        finally:
+            shutil.rmtree(out)
+
+    def test_a_second_draw_runs_at_a_smaller_safety_factor_and_is_averaged(self):
+        out = tempfile.mkdtemp()
+        try:
+            cmd = [sys.executable, os.path.join(HERE, "lcm.py"), "--variant", "tiny", "--pen", "3", "--speed", "10",
+                   "--draws", "2", "--jobs", "2", "--no-plot", "--kerf", os.environ["KERF"], "--out", out]
+            r = subprocess.run(cmd, capture_output=True, text=True)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(os.path.join(out, "p3-d1", "lcm.yaml")) as f:
+                second = f.read()
+            with open(os.path.join(out, "p3", "lcm.yaml")) as f:
+                first = f.read()
+            self.assertEqual(second, first.replace("Safety Factor: 0.7\n", "Safety Factor: 0.69\n"))
+            self.assertNotEqual(second, first)
+            means = [float(line.split("normal ")[1].split(" ")[0]) for line in r.stdout.splitlines()
+                     if line.startswith("p = 3 mm, phase 0") and "normal" in line]
+            self.assertEqual(len(means), 2)  # the two draws' lines
+            self.assertIn("p = 3 mm, phase 0, draw 1: normal", r.stdout)
+            with open(os.path.join(out, "sweep.csv")) as f:
+                row = next(csv.DictReader(f))
+            self.assertEqual((row["phases"], row["draws"]), ("1", "2"))
+            self.assertAlmostEqual(float(row["normal_kN"]), sum(means) / 2, delta=0.1)
+            self.assertAlmostEqual(float(row["draw_se_kN"]), abs(means[0] - means[1]) / 2, delta=0.1)
         finally:
             shutil.rmtree(out)
 
