@@ -2,9 +2,9 @@
 """Compares LCM sweeps (folders written by lcm.py, each with sweep.csv and p<P>/lcm.yaml): mean
 normal force against penetration (with the CSM band), or against the rolling speed; or, with
 --speed-change, pairs the runs of sweeps at two speeds phase by phase and prints how much the
-forces change from the faster speed to the slower. Several sweeps at one speed are replicates
-(the same scene drawn again, e.g. with lcm.py --safety-factor 0.69): their scatter gives the
-change's error where a run is one draw of a chaotic spread.
+forces change from the faster speed to the slower. A sweep's draws (lcm.py --draws) and several
+sweeps at one speed are replicates (the same scene drawn again, e.g. with lcm.py --safety-factor
+0.69): their scatter gives the change's error where a run is one draw of a chaotic spread.
 
   /usr/bin/python3 compare.py --out FIGURE.png [--x penetration|speed] [--title TEXT] DIR[=LABEL] ...
   /usr/bin/python3 compare.py --speed-change [--within PERCENT] DIR DIR [DIR ...]
@@ -17,9 +17,9 @@ from lcm import CSM, read_sweep, speed_change, speed_of
 
 
 def report_speed_change(sweeps, within):
-    """Groups the sweeps by their speed (two speeds; several sweeps at one speed are replicates),
-    prints lcm.speed_change's pairing from the faster to the slower; False when `within`
-    (percent) is given and a lattice mean normal force changes by more."""
+    """Groups the sweeps by their speed (two speeds; several sweeps at one speed, and each one's
+    draws, are replicates), prints lcm.speed_change's pairing from the faster to the slower;
+    False when `within` (percent) is given and a lattice mean normal force changes by more."""
     by_speed = {}
     for folder in sweeps:
         by_speed.setdefault(speed_of(folder), []).append(folder)

@@ -404,63 +404,66 @@ def speed_of(folder, penetration=None):
 def speed_change(fast, slow):
     """Pairs the runs of the sweeps at two speeds (FAST/p<P>[-y<k>] with SLOW's folders of the same
     name, e.g. sweeps at half the other's speed) over the steady window all cover (the shortest
-    one's, when one ran --stop-at). FAST and SLOW are each a sweep folder or a list of them:
-    replicates at one speed, the same scene drawn again (a slightly different step, another
-    number of ranks) where one run is one draw of a chaotic spread. Only the run names every
-    folder has count, so each replicate covers the same lattice phases.
+    one's, when one ran --stop-at). FAST and SLOW are each a sweep folder or a list of them. Each
+    folder's draws (--draws: p<P>[-y<k>]-d<d>) and each further folder at one speed are
+    replicates, the same scene drawn again (a slightly different step, another number of ranks)
+    where one run is one draw of a chaotic spread. Only the (penetration, phase) runs every
+    replicate has count, so each replicate covers the same lattice phases.
 
     Per penetration and speed: each phase's mean normal force (the replicates' mean), the
     lattice mean (over phases and replicates) with two standard errors: `se`, by batch means
     over every run's window (the scatter within runs, as combine's), and `replicate_se`, from
-    the replicates' scatter about their phase's mean, pooled over the phases (NaN with one
-    replicate); and the relative change of the normal and rolling forces from FAST to SLOW, the
-    normal's with both errors (the two speeds' errors, independent, in quadrature)."""
+    the replicates' scatter about their phase's mean, pooled over the phases (replicate_error;
+    NaN with one replicate); and the relative change of the normal and rolling forces from FAST
+    to SLOW, the normal's with both errors (the two speeds' errors, independent, in quadrature)."""
     fast = [fast] if isinstance(fast, str) else list(fast)
     slow = [slow] if isinstance(slow, str) else list(slow)
-    def runs(folder):  # run folder name -> (penetration, phase), as run_folder names them
-        found = {}
+    def replicates(folder):  # [(draw, {(penetration, phase): run folder})], as run_folder names them
+        draws = {}
         for name in os.listdir(folder):
-            m = re.fullmatch(r"p([0-9.]+)(?:-y([0-9]+))?", name)
+            m = re.fullmatch(r"p([0-9.]+)(?:-y([0-9]+))?(?:-d([0-9]+))?", name)
             if m and os.path.exists(os.path.join(folder, name, "lcm_Disc.csv")):
-                found[name] = (float(m.group(1)), int(m.group(2) or 0))
-        return found
-    both = runs(fast[0])
-    for folder in fast[1:] + slow:
-        both = {name: key for name, key in runs(folder).items() if name in both}
-    motion = {(f, n): run_motion(os.path.join(f, n)) for f in fast + slow for n in both}
-    for side in (fast, slow):
-        speeds = {motion[(f, n)][1] for f in side for n in both}
+                draws.setdefault(int(m.group(3) or 0), {})[(float(m.group(1)), int(m.group(2) or 0))] = \
+                    os.path.join(folder, name)
+        return [draws[d] for d in sorted(draws)]
+    sides = [[r for folder in side for r in replicates(folder)] for side in (fast, slow)]
+    both = set.intersection(*(set(r) for side in sides for r in side)) if all(sides) else set()
+    if not both:
+        raise ValueError("no penetration and phase has a finished run in every one of %s" % ", ".join(fast + slow))
+    motion = {run: run_motion(run) for side in sides for r in side for key, run in r.items() if key in both}
+    for folders, side in zip((fast, slow), sides):
+        speeds = {motion[r[key]][1] for r in side for key in both}
         if len(speeds) > 1:
             raise ValueError("the replicates %s are at different speeds (%s m/s)"
-                             % (", ".join(side), ", ".join("%g" % v for v in sorted(speeds))))
+                             % (", ".join(folders), ", ".join("%g" % v for v in sorted(speeds))))
     end = min(m[3] for m in motion.values())
-    def window(folder, name):
-        x0, speed, lx, _ = motion[(folder, name)]
-        with open(os.path.join(folder, name, "lcm_Disc.csv")) as f:
+    def window(run):
+        x0, speed, lx, _ = motion[run]
+        with open(os.path.join(run, "lcm_Disc.csv")) as f:
             rows = list(csv.DictReader(f))
         if not reaches(rows, (end * lx - x0) / speed):
             raise ValueError("%s: the force history ends before the disc centre reaches %.2f of the block's length "
-                             "(a run still going?)" % (os.path.join(folder, name), end))
+                             "(a run still going?)" % (run, end))
         s = steady(rows, x0, None, speed, lx, end)
         return [float(r["normal"]) / 1000 for r in s], [float(r["rolling"]) / 1000 for r in s]
     out = []
-    for pen in sorted({p for p, _ in both.values()}):
-        names = sorted((k, name) for name, (p, k) in both.items() if p == pen)
-        sides = []
-        for side in (fast, slow):
-            w = [[window(folder, name) for _, name in names] for folder in side]  # [replicate][phase]
+    for pen in sorted({p for p, _ in both}):
+        keys = sorted(key for key in both if key[0] == pen)
+        results = []
+        for side in sides:
+            w = [[window(r[key]) for key in keys] for r in side]  # [replicate][phase]
             means = [[stats(normal)[0] for normal, _ in phases] for phases in w]
-            phase_normals = [sum(m[j] for m in means) / len(means) for j in range(len(names))]
-            sides.append(dict(
-                speed=motion[(side[0], names[0][1])][1], replicates=len(side), phase_normals=phase_normals,
-                replicate_normals=means, normal=sum(phase_normals) / len(names),
-                rolling=sum(stats(rolling)[0] for phases in w for _, rolling in phases) / (len(names) * len(side)),
+            phase_normals = [sum(m[j] for m in means) / len(means) for j in range(len(keys))]
+            results.append(dict(
+                speed=motion[side[0][keys[0]]][1], replicates=len(side), phase_normals=phase_normals,
+                replicate_normals=means, normal=sum(phase_normals) / len(keys),
+                rolling=sum(stats(rolling)[0] for phases in w for _, rolling in phases) / (len(keys) * len(side)),
                 se=standard_error([m for phases in w for normal, _ in phases for m in batch_means(normal)]),
                 replicate_se=replicate_error(means)))
-        f, s = sides
+        f, s = results
         ratio = s["normal"] / f["normal"]
         error = lambda key: ratio * math.hypot(f[key] / f["normal"], s[key] / s["normal"])
-        out.append(dict(penetration_mm=pen, end=end, phases=[k for k, _ in names],
+        out.append(dict(penetration_mm=pen, end=end, phases=[k for _, k in keys],
                         fast=f, slow=s, normal_change=ratio - 1.0, rolling_change=s["rolling"] / f["rolling"] - 1.0,
                         normal_change_se=error("se"), normal_change_replicate_se=error("replicate_se")))
     return out

@@ -255,11 +255,13 @@ class SpeedChange(unittest.TestCase):
     2.5 m/s stopped half way (--stop-at 0.5), two lattice phases each."""
     ARGS = ("narrow-coarse", 7, "tension-compression", "fixed", 0.03, "pals-keep", 1.0)
 
-    def sweep(self, root, speed, stop_at, normal_of_phase):
-        """A sweep folder whose runs' normal force is normal_of_phase[k](disc centre x) kN."""
+    def sweep(self, root, speed, stop_at, normal_of_phase, draw=0):
+        """A sweep folder whose runs' normal force is normal_of_phase[k](disc centre x) kN (that
+        draw's runs, at its Safety Factor)."""
         for k, normal_of in enumerate(normal_of_phase):
-            text, x0, travel = lcm.deck(self.ARGS[0], self.ARGS[1], speed, *self.ARGS[2:], stop_at=stop_at)
-            run = lcm.run_folder(root, 7, k)
+            text, x0, travel = lcm.deck(self.ARGS[0], self.ARGS[1], speed, *self.ARGS[2:], stop_at=stop_at,
+                                        safety_factor=0.7 - draw * lcm.DRAW_STEP)
+            run = lcm.run_folder(root, 7, k, draw)
             os.makedirs(run)
             with open(os.path.join(run, "lcm.yaml"), "w") as f:
                 f.write(text)
@@ -328,6 +330,27 @@ class SpeedChange(unittest.TestCase):
         self.assertAlmostEqual(r["slow"]["normal"], 170.0, places=9)
         with self.assertRaisesRegex(ValueError, "at different speeds"):
             lcm.speed_change([self.fast, self.slow], [slow2])
+
+    def test_a_folders_draws_are_replicates_as_other_folders_are(self):
+        fast2 = os.path.join(self.root, "fast2")
+        self.sweep(fast2, 5.0, None, [lambda x: 180.0, lambda x: 120.0])
+        (by_folders,) = lcm.speed_change([self.fast, fast2], self.slow)
+        self.sweep(self.fast, 5.0, None, [lambda x: 180.0, lambda x: 120.0], draw=1)  # fast2's runs as fast's draw 1
+        (by_draws,) = lcm.speed_change(self.fast, self.slow)
+        self.assertEqual((by_draws["fast"]["replicates"], by_draws["phases"]), (2, [0, 1]))
+        for key in ("normal", "se", "replicate_se"):
+            self.assertAlmostEqual(by_draws["fast"][key], by_folders["fast"][key], places=9)
+        self.assertAlmostEqual(by_draws["fast"]["replicate_se"], math.sqrt(50.0), places=9)
+        # A draw without phase 0's run leaves only phase 1 to compare; without any, one replicate.
+        shutil.rmtree(os.path.join(self.fast, "p7-d1"))
+        self.assertEqual(lcm.speed_change(self.fast, self.slow)[0]["phases"], [1])
+        shutil.rmtree(os.path.join(self.fast, "p7-y1-d1"))
+        (r,) = lcm.speed_change(self.fast, self.slow)
+        self.assertEqual((r["fast"]["replicates"], r["phases"]), (1, [0, 1]))
+        empty = os.path.join(self.root, "empty")
+        os.makedirs(empty)
+        with self.assertRaisesRegex(ValueError, "no penetration and phase has a finished run in every one of"):
+            lcm.speed_change(self.fast, empty)
 
     def test_a_run_short_of_the_window_is_refused(self):
         path = os.path.join(self.slow, "p7-y1", "lcm_Disc.csv")
