@@ -241,17 +241,28 @@ def run_name(pen, phase, draw):
 
 def finished(run, text, final):
     """The force history of a finished run of this deck in `run`, or None: the same lcm.yaml but
-    for comments and a history that reaches the final time (to within one output interval)."""
+    for comments and a history that reaches the final time (to within one output interval). A
+    run that went on longer is taken back too, its history cut at `final`: a deck that differs
+    only in a later Final Time (--stop-at, or none, against a run to the block's end) runs the
+    same steps up to `final` (the explicit step does not depend on it; src/solvers/verlet.cpp)."""
     deck_path, csv_path = os.path.join(run, "lcm.yaml"), os.path.join(run, "lcm_Disc.csv")
     if not (os.path.exists(deck_path) and os.path.exists(csv_path)):
         return None
+    final_time = lambda line: float(line.split(":")[1]) if line.strip().startswith("Final Time:") else None
     statements = lambda deck_text: [l for l in deck_text.splitlines() if not l.lstrip().startswith("#")]
     with open(deck_path) as f:
-        if statements(f.read()) != statements(text):  # the same deck but for its comments
-            return None
+        ran, wanted = statements(f.read()), statements(text)
+    if len(ran) != len(wanted):
+        return None
+    for a, b in zip(ran, wanted):
+        if a != b and not (final_time(a) is not None and final_time(b) is not None and final_time(a) >= final_time(b)):
+            return None  # another deck, or one that stopped earlier
     with open(csv_path) as f:
         rows = list(csv.DictReader(f))
-    return rows if reaches(rows, final) else None
+    if not reaches(rows, final):
+        return None
+    interval = float(rows[-1]["time"]) - float(rows[-2]["time"])
+    return [r for r in rows if float(r["time"]) <= final + 0.5 * interval]
 
 
 def reaches(rows, t_end):

@@ -249,6 +249,32 @@ class Decks(unittest.TestCase):
             self.assertIsNone(lcm.finished(run, text.replace("0.03", "0.04"), final))  # another deck
             self.assertIsNotNone(lcm.finished(run, "# another comment\n" + text, final))  # comments do not run
 
+    def test_a_longer_run_of_the_deck_is_taken_back_cut_at_its_final_time(self):
+        full, _, travel = lcm.deck(*self.ARGS)
+        short, _, short_travel = lcm.deck(*self.ARGS, stop_at=0.5)
+        final, short_final = travel / 5.0, short_travel / 5.0
+        self.assertNotEqual(full, short)
+        with tempfile.TemporaryDirectory() as run:
+            def ran(text, t_end):
+                with open(os.path.join(run, "lcm.yaml"), "w") as f:
+                    f.write(text)
+                with open(os.path.join(run, "lcm_Disc.csv"), "w") as f:
+                    f.write("time,normal,rolling,side\n")
+                    for k in range(101):
+                        f.write("%r,1,1,0\n" % (final * k / 100))
+            ran(full, final)
+            rows = lcm.finished(run, short, short_final)
+            self.assertIsNotNone(rows)
+            interval = final / 100
+            self.assertLessEqual(float(rows[-1]["time"]), short_final + 0.5 * interval)
+            self.assertGreater(float(rows[-1]["time"]), short_final - interval)
+            self.assertEqual(len(lcm.finished(run, full, final)), 101)
+            # A run that stopped earlier does not stand for a longer one, nor a longer run of another deck.
+            ran(short, final)
+            self.assertIsNone(lcm.finished(run, full, final))
+            ran(full.replace("0.03", "0.04"), final)
+            self.assertIsNone(lcm.finished(run, short, short_final))
+
 
 class SpeedChange(unittest.TestCase):
     """compare.py --speed-change on two made-up sweeps: FAST at 5 m/s over the whole cut, SLOW at
@@ -411,6 +437,29 @@ class TinySweep(unittest.TestCase):
                 self.assertEqual(f.read(), sweep)
         finally:
             shutil.rmtree(out)
+
+    def test_a_run_to_the_blocks_end_stands_for_a_stopped_one(self):
+        full, stopped = tempfile.mkdtemp(), tempfile.mkdtemp()
+        try:
+            cmd = [sys.executable, os.path.join(HERE, "lcm.py"), "--variant", "tiny", "--pen", "3", "--speed", "10",
+                   "--no-plot", "--kerf", os.environ["KERF"]]
+            said = []
+            for options in (["--out", full], ["--out", full, "--stop-at", "0.5", "--reuse"],
+                            ["--out", stopped, "--stop-at", "0.5"]):
+                r = subprocess.run(cmd + options, capture_output=True, text=True)
+                self.assertEqual(r.returncode, 0, r.stderr)
+                said.append(r.stdout)
+            self.assertIn("reusing the finished run", said[1])
+            self.assertNotIn("reusing", said[2])
+            def row(out):
+                with open(os.path.join(out, "sweep.csv")) as f:
+                    return next(csv.DictReader(f))
+            a, b = row(full), row(stopped)
+            for key in ("normal_kN", "normal_se_kN", "rolling_kN", "samples"):
+                self.assertEqual(a[key], b[key], key)  # the same steps, so the same window, bit for bit
+        finally:
+            shutil.rmtree(full)
+            shutil.rmtree(stopped)
 
     def test_a_second_draw_runs_at_a_smaller_safety_factor_and_is_averaged(self):
         out = tempfile.mkdtemp()
