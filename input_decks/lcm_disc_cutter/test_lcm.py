@@ -415,76 +415,61 @@ class SpeedChange(unittest.TestCase):
 
 @unittest.skipUnless(os.environ.get("KERF"), "KERF (the kerf binary) not set")
 class TinySweep(unittest.TestCase):
+    """lcm.py on the tiny variant at 3 mm and 10 m/s, each sweep into a folder under a fresh root."""
+    def setUp(self):
+        self.root = tempfile.mkdtemp()
+
+    def tearDown(self):
+        shutil.rmtree(self.root)
+
+    def sweep(self, out, *options):
+        """Runs the tiny sweep into ROOT/out with these options; its stdout and its sweep.csv's text."""
+        out = os.path.join(self.root, out)
+        r = subprocess.run([sys.executable, os.path.join(HERE, "lcm.py"), "--variant", "tiny", "--pen", "3", "--speed",
+                            "10", "--no-plot", "--kerf", os.environ["KERF"], "--out", out, *options],
+                           capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(os.path.join(out, "sweep.csv")) as f:
+            return r.stdout, f.read()
+
     def test_two_phases_on_two_jobs_then_reused(self):
-        out = tempfile.mkdtemp()
-        try:
-            cmd = [sys.executable, os.path.join(HERE, "lcm.py"), "--variant", "tiny", "--pen", "3", "--speed", "10",
-                   "--phases", "2", "--jobs", "2", "--no-plot", "--kerf", os.environ["KERF"], "--out", out]
-            first = subprocess.run(cmd, capture_output=True, text=True)
-            self.assertEqual(first.returncode, 0, first.stderr)
-            self.assertTrue(os.path.exists(os.path.join(out, "p3-y1", "lcm_Disc.csv")))
-            with open(os.path.join(out, "sweep.csv")) as f:
-                sweep = f.read()
-            row = next(csv.DictReader(sweep.splitlines()))
-            phases = [float(x) for x in row["phase_normals_kN"].split()]
-            self.assertEqual(len(phases), 2)
-            self.assertAlmostEqual(float(row["normal_kN"]), sum(phases) / 2, delta=0.1)
-            self.assertGreater(float(row["normal_se_kN"]), 0.0)
-            again = subprocess.run(cmd + ["--reuse"], capture_output=True, text=True)
-            self.assertEqual(again.returncode, 0, again.stderr)
-            self.assertEqual(again.stdout.count("reusing the finished run"), 2)
-            with open(os.path.join(out, "sweep.csv")) as f:
-                self.assertEqual(f.read(), sweep)
-        finally:
-            shutil.rmtree(out)
+        _, sweep = self.sweep("s", "--phases", "2", "--jobs", "2")
+        self.assertTrue(os.path.exists(os.path.join(self.root, "s", "p3-y1", "lcm_Disc.csv")))
+        row = next(csv.DictReader(sweep.splitlines()))
+        phases = [float(x) for x in row["phase_normals_kN"].split()]
+        self.assertEqual(len(phases), 2)
+        self.assertAlmostEqual(float(row["normal_kN"]), sum(phases) / 2, delta=0.1)
+        self.assertGreater(float(row["normal_se_kN"]), 0.0)
+        said, again = self.sweep("s", "--phases", "2", "--jobs", "2", "--reuse")
+        self.assertEqual(said.count("reusing the finished run"), 2)
+        self.assertEqual(again, sweep)
 
     def test_a_run_to_the_blocks_end_stands_for_a_stopped_one(self):
-        full, stopped = tempfile.mkdtemp(), tempfile.mkdtemp()
-        try:
-            cmd = [sys.executable, os.path.join(HERE, "lcm.py"), "--variant", "tiny", "--pen", "3", "--speed", "10",
-                   "--no-plot", "--kerf", os.environ["KERF"]]
-            said = []
-            for options in (["--out", full], ["--out", full, "--stop-at", "0.5", "--reuse"],
-                            ["--out", stopped, "--stop-at", "0.5"]):
-                r = subprocess.run(cmd + options, capture_output=True, text=True)
-                self.assertEqual(r.returncode, 0, r.stderr)
-                said.append(r.stdout)
-            self.assertIn("reusing the finished run", said[1])
-            self.assertNotIn("reusing", said[2])
-            def row(out):
-                with open(os.path.join(out, "sweep.csv")) as f:
-                    return next(csv.DictReader(f))
-            a, b = row(full), row(stopped)
-            for key in ("normal_kN", "normal_se_kN", "rolling_kN", "samples"):
-                self.assertEqual(a[key], b[key], key)  # the same steps, so the same window, bit for bit
-        finally:
-            shutil.rmtree(full)
-            shutil.rmtree(stopped)
+        self.sweep("full")
+        said, reused = self.sweep("full", "--stop-at", "0.5", "--reuse")
+        self.assertIn("reusing the finished run", said)
+        said, ran = self.sweep("stopped", "--stop-at", "0.5")
+        self.assertNotIn("reusing", said)
+        a, b = (next(csv.DictReader(text.splitlines())) for text in (reused, ran))
+        for key in ("normal_kN", "normal_se_kN", "rolling_kN", "samples"):
+            self.assertEqual(a[key], b[key], key)  # the same steps, so the same window, bit for bit
 
     def test_a_second_draw_runs_at_a_smaller_safety_factor_and_is_averaged(self):
-        out = tempfile.mkdtemp()
-        try:
-            cmd = [sys.executable, os.path.join(HERE, "lcm.py"), "--variant", "tiny", "--pen", "3", "--speed", "10",
-                   "--draws", "2", "--jobs", "2", "--no-plot", "--kerf", os.environ["KERF"], "--out", out]
-            r = subprocess.run(cmd, capture_output=True, text=True)
-            self.assertEqual(r.returncode, 0, r.stderr)
-            with open(os.path.join(out, "p3-d1", "lcm.yaml")) as f:
-                second = f.read()
-            with open(os.path.join(out, "p3", "lcm.yaml")) as f:
-                first = f.read()
-            self.assertEqual(second, first.replace("Safety Factor: 0.7\n", "Safety Factor: 0.69\n"))
-            self.assertNotEqual(second, first)
-            means = [float(line.split("normal ")[1].split(" ")[0]) for line in r.stdout.splitlines()
-                     if line.startswith("p = 3 mm, phase 0") and "normal" in line]
-            self.assertEqual(len(means), 2)  # the two draws' lines
-            self.assertIn("p = 3 mm, phase 0, draw 1: normal", r.stdout)
-            with open(os.path.join(out, "sweep.csv")) as f:
-                row = next(csv.DictReader(f))
-            self.assertEqual((row["phases"], row["draws"]), ("1", "2"))
-            self.assertAlmostEqual(float(row["normal_kN"]), sum(means) / 2, delta=0.1)
-            self.assertAlmostEqual(float(row["draw_se_kN"]), abs(means[0] - means[1]) / 2, delta=0.1)
-        finally:
-            shutil.rmtree(out)
+        said, sweep = self.sweep("s", "--draws", "2", "--jobs", "2")
+        with open(os.path.join(self.root, "s", "p3-d1", "lcm.yaml")) as f:
+            second = f.read()
+        with open(os.path.join(self.root, "s", "p3", "lcm.yaml")) as f:
+            first = f.read()
+        self.assertEqual(second, first.replace("Safety Factor: 0.7\n", "Safety Factor: 0.69\n"))
+        self.assertNotEqual(second, first)
+        means = [float(line.split("normal ")[1].split(" ")[0]) for line in said.splitlines()
+                 if line.startswith("p = 3 mm, phase 0") and "normal" in line]
+        self.assertEqual(len(means), 2)  # the two draws' lines
+        self.assertIn("p = 3 mm, phase 0, draw 1: normal", said)
+        row = next(csv.DictReader(sweep.splitlines()))
+        self.assertEqual((row["phases"], row["draws"]), ("1", "2"))
+        self.assertAlmostEqual(float(row["normal_kN"]), sum(means) / 2, delta=0.1)
+        self.assertAlmostEqual(float(row["draw_se_kN"]), abs(means[0] - means[1]) / 2, delta=0.1)
 
 
 if __name__ == "__main__":
