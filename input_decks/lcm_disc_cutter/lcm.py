@@ -197,10 +197,10 @@ def standard_error(means):
 
 def mean_error(row):
     """A sweep row's standard error of the mean normal force: the batch means' or, where the row
-    has draws whose scatter says more, the draws' (a run's mean scatters beyond its own batch
-    means' error: README, "one draw of a spread")."""
-    draw_se = float(row.get("draw_se_kN", "nan"))
-    return max(row["normal_se_kN"], draw_se) if math.isfinite(draw_se) else row["normal_se_kN"]
+    has runs at the same lattice position whose scatter says more, theirs (a run's mean scatters
+    beyond its own batch means' error: README, "one draw of a spread")."""
+    replicate_se = float(row.get("replicate_se_kN", "nan"))
+    return max(row["normal_se_kN"], replicate_se) if math.isfinite(replicate_se) else row["normal_se_kN"]
 
 
 def trend(results):
@@ -352,29 +352,38 @@ def dwell_relaxation(rows, t_stop, last):
                                          for k in range(blocks)]
 
 
-def replicate_error(means):
-    """The standard error of the mean of means[replicate][phase] (every replicate at every phase)
-    from the replicates' scatter about each phase's mean, pooled over the phases; NaN with one
-    replicate."""
-    phases, replicates = len(means[0]), len(means)
-    dof = phases * (replicates - 1)
+def replicate_error(groups):
+    """The standard error of the mean of all runs' means, `groups` of them, each group the runs at
+    one lattice position (its replicates): from the runs' scatter about their group's mean,
+    pooled over the groups (sum of squares over sum of len - 1 degrees of freedom), over the
+    number of runs; NaN where no group has two runs."""
+    dof = sum(len(g) - 1 for g in groups)
     if not dof:
         return float("nan")
-    centre = [sum(m[j] for m in means) / replicates for j in range(phases)]
-    scatter = sum((m[j] - centre[j]) ** 2 for m in means for j in range(phases))
-    return math.sqrt(scatter / dof / (phases * replicates))
+    scatter = sum((x - sum(g) / len(g)) ** 2 for g in groups for x in g)
+    return math.sqrt(scatter / dof / sum(len(g) for g in groups))
+
+
+def lattice_position(phase, phases):
+    """Which lattice position phase k of `phases` (line of cut at k dx / phases) is: k and
+    phases - k are mirror images of each other about a row of points (the block is symmetric
+    about the centred line of cut, phase 0), so the same position, its side force reversed."""
+    return min(phase, phases - phase) if phase else 0
 
 
 def combine(pen, runs, draws=1):
     """One penetration's sweep row from its runs at every lattice phase (phase by phase, each
     phase's `draws` draws in a row): the mean over the phases of each phase's mean over its
     draws, the samples' pooled standard deviation, the standard error from the runs' batch means
-    together (so the spread between phases counts) and, with draws, the standard error from the
-    draws' scatter about each phase's mean (replicate_error)."""
+    together (so the spread between phases counts) and, where some lattice position has two runs
+    (draws, or mirror phases: lattice_position), the standard error from their scatter about
+    each position's mean (replicate_error)."""
     means = [stats(r["normal"])[0] for r in runs]
     phases = len(runs) // draws
-    by_draw = [[means[j * draws + d] for j in range(phases)] for d in range(draws)]  # [draw][phase]
-    normal_means = [sum(m[j] for m in by_draw) / draws for j in range(phases)]
+    normal_means = [sum(means[j * draws:(j + 1) * draws]) / draws for j in range(phases)]
+    groups = {}
+    for j in range(phases):
+        groups.setdefault(lattice_position(j, phases), []).extend(means[j * draws:(j + 1) * draws])
     pooled = lambda key: math.sqrt(sum(stats(r[key])[1] ** 2 for r in runs) / len(runs))
     se = standard_error([m for r in runs for m in batch_means(r["normal"])])
     return dict(penetration_mm=pen, normal_kN=sum(means) / len(runs), normal_std_kN=pooled("normal"),
@@ -383,7 +392,7 @@ def combine(pen, runs, draws=1):
                 wall_s=round(sum(r["wall"] for r in runs), 1), finite=int(all(r["finite"] for r in runs)),
                 normal_se_kN=se, phases=phases,
                 phase_normals_kN=" ".join("%.1f" % m for m in normal_means),
-                draws=draws, draw_se_kN=replicate_error(by_draw))
+                draws=draws, replicate_se_kN=replicate_error(list(groups.values())))
 
 
 def run_motion(run):
@@ -470,7 +479,7 @@ def speed_change(fast, slow):
                 replicate_normals=means, normal=sum(phase_normals) / len(keys),
                 rolling=sum(stats(rolling)[0] for phases in w for _, rolling in phases) / (len(keys) * len(side)),
                 se=standard_error([m for phases in w for normal, _ in phases for m in batch_means(normal)]),
-                replicate_se=replicate_error(means)))
+                replicate_se=replicate_error([[m[j] for m in means] for j in range(len(keys))])))
         f, s = results
         ratio = s["normal"] / f["normal"]
         error = lambda key: ratio * math.hypot(f[key] / f["normal"], s[key] / s["normal"])
@@ -602,7 +611,8 @@ def main():
                for pen in sorted(args.pen)]
     histories = {pen: runs[(pen, 0, 0)]["rows"] for pen in args.pen}
     for r in results:
-        draws = "; %d draws: standard error %.1f" % (r["draws"], r["draw_se_kN"]) if r["draws"] > 1 else ""
+        draws = ("; %d draws" % r["draws"] if r["draws"] > 1 else "") + (
+            "; from the replicates' scatter %.1f" % r["replicate_se_kN"] if math.isfinite(r["replicate_se_kN"]) else "")
         print("p = %g mm: normal %.1f +- %.1f kN (standard error %.1f; phases %s%s), rolling %.2f +- %.2f kN, "
               "side (median) %.2f kN (%d samples)" % (r["penetration_mm"], r["normal_kN"], r["normal_std_kN"],
                                                       r["normal_se_kN"], r["phase_normals_kN"], draws, r["rolling_kN"],

@@ -66,14 +66,26 @@ class Statistics(unittest.TestCase):
         self.assertEqual(row["samples"], 320)
         # Each draw 10 kN from its phase's mean: 4 x 100 over 2 (phases) x 1 degrees of freedom = 200,
         # over 4 runs: sqrt(50).
-        self.assertAlmostEqual(row["draw_se_kN"], math.sqrt(50.0), places=12)
-        self.assertTrue(math.isnan(lcm.combine(6.0, [run_of([100.0] * 80)])["draw_se_kN"]))
+        self.assertAlmostEqual(row["replicate_se_kN"], math.sqrt(50.0), places=12)
+        self.assertTrue(math.isnan(lcm.combine(6.0, [run_of([100.0] * 80)])["replicate_se_kN"]))
 
-    def test_the_error_of_a_mean_is_the_larger_of_batch_means_and_draws(self):
+    def test_mirror_phases_are_replicates_of_one_lattice_position(self):
+        self.assertEqual([lcm.lattice_position(k, 4) for k in range(4)], [0, 1, 2, 1])
+        self.assertEqual([lcm.lattice_position(k, 3) for k in range(3)], [0, 1, 1])
+        self.assertEqual([lcm.lattice_position(k, 2) for k in range(2)], [0, 1])
+        # Four phases at 100, 150, 200, 170 kN: phases 1 and 3 (dx/4, 3dx/4) one position, 10 kN
+        # from its mean each: 200 over 1 degree of freedom, over 4 runs: sqrt(50).
+        row = lcm.combine(7.0, [run_of([m] * 80) for m in (100.0, 150.0, 200.0, 170.0)])
+        self.assertEqual((row["phases"], row["draws"]), (4, 1))
+        self.assertEqual(row["normal_kN"], 155.0)
+        self.assertAlmostEqual(row["replicate_se_kN"], math.sqrt(50.0), places=12)
+        self.assertTrue(math.isnan(lcm.combine(7.0, [run_of([m] * 80) for m in (100.0, 150.0)])["replicate_se_kN"]))
+
+    def test_the_error_of_a_mean_is_the_larger_of_batch_means_and_replicates(self):
         self.assertEqual(lcm.mean_error(dict(normal_se_kN=3.0)), 3.0)  # sweeps written before --draws
-        self.assertEqual(lcm.mean_error(dict(normal_se_kN=3.0, draw_se_kN=float("nan"))), 3.0)
-        self.assertEqual(lcm.mean_error(dict(normal_se_kN=3.0, draw_se_kN=7.0)), 7.0)
-        self.assertEqual(lcm.mean_error(dict(normal_se_kN=3.0, draw_se_kN=2.0)), 3.0)
+        self.assertEqual(lcm.mean_error(dict(normal_se_kN=3.0, replicate_se_kN=float("nan"))), 3.0)
+        self.assertEqual(lcm.mean_error(dict(normal_se_kN=3.0, replicate_se_kN=7.0)), 7.0)
+        self.assertEqual(lcm.mean_error(dict(normal_se_kN=3.0, replicate_se_kN=2.0)), 3.0)
 
     def test_trend_of_an_exact_line(self):
         rows = [dict(penetration_mm=p, normal_kN=100.0 + 10.0 * p, normal_se_kN=5.0) for p in (3, 4, 6, 7)]
@@ -469,7 +481,7 @@ class TinySweep(unittest.TestCase):
         row = next(csv.DictReader(sweep.splitlines()))
         self.assertEqual((row["phases"], row["draws"]), ("1", "2"))
         self.assertAlmostEqual(float(row["normal_kN"]), sum(means) / 2, delta=0.1)
-        self.assertAlmostEqual(float(row["draw_se_kN"]), abs(means[0] - means[1]) / 2, delta=0.1)
+        self.assertAlmostEqual(float(row["replicate_se_kN"]), abs(means[0] - means[1]) / 2, delta=0.1)
 
 
 if __name__ == "__main__":
