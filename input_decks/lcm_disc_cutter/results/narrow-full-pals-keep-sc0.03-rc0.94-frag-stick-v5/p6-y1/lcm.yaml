@@ -1,8 +1,8 @@
 # Linear cutting machine (LCM) test after Butt & Meschke: a 17-inch TBM disc cutter (0.4318 m)
 # rolls over a granite block at a fixed penetration. Placeholders (lcm.py fills them):
 # 40 24 12 points, 0.2 0.12 0.06 block size, 0.016, 0.006 penetration, 5.0 rolling speed, -0.0558999017680781 start of
-# the disc centre, 0.0025 its line of cut across the block (the line is dropped for 0, the default),
-# 0.061359960707231244 final time, 1.192e+16 penalty stiffness, DAMAGE the damage model.
+# the disc centre, 0.00125 its line of cut across the block (the line is dropped for 0, the default),
+# 0.04117998035361563 final time, 1.192e+16 penalty stiffness, DAMAGE the damage model.
 # Granite (Colorado red, ../../../shared/REFERENCE.md): rho 2630 kg/m^3, E 50 GPa, nu 0.22
 # (K 29.8 GPa, G 20.5 GPa). The block sits in a rigid box (a floor and four walls, friction 0.5).
 Peridigm:
@@ -61,7 +61,7 @@ Peridigm:
       Axis Y: 1.0
       Axis Z: 0.0
       Position X: "-0.0558999017680781 + 5.0*t"
-      Position Y: "0.0025"
+      Position Y: "0.00125"
       Position Z: "0.2159 - 0.006"
       Rolling: true
       Friction Coefficient: 0.2
@@ -102,7 +102,7 @@ Peridigm:
       Penalty Stiffness: 1.192e+16
   Solver:
     Initial Time: 0.0
-    Final Time: 0.061359960707231244
+    Final Time: 0.04117998035361563
     Verlet:
       Safety Factor: 0.7
   Output:
