@@ -3,7 +3,7 @@
 force history (Kerf's lcm_Disc.csv) to mean normal and rolling forces over the steady part of the
 cut, and plots them against penetration beside the CSM-model band of ../../../shared/REFERENCE.md.
 
-  /usr/bin/python3 lcm.py [--variant tiny|coarse|medium|full|narrow-coarse|narrow-medium|narrow-full] [--pen 3 4 6 7] [--speed 5]
+  /usr/bin/python3 lcm.py [--variant tiny|coarse|medium|full|narrow-coarse|narrow-medium|narrow-full|narrow-fine] [--pen 3 4 6 7] [--speed 5]
                  [--kerf build/kerf] [--np 1] [--jobs 1] [--phases 1] [--reuse] [--out results/coarse]
                  [--damage tension|tension-compression|none] [--draws 1] [--no-plot | --plot-only]
 
@@ -42,6 +42,10 @@ VARIANTS = {
     "narrow-coarse": dict(dx=0.010, lx=0.20, ly=0.12, lz=0.06, outfreq=200),
     "narrow-medium": dict(dx=0.0075, lx=0.21, ly=0.12, lz=0.06, outfreq=300),
     "narrow-full": dict(dx=0.005, lx=0.20, ly=0.12, lz=0.06, outfreq=500),
+    # Finer than the paper at fixed delta/dx (delta 12 mm): the tip 3.4 dx wide and the second
+    # layer of points within reach at 6-7 mm (README, "four lattice phases"); outfreq keeps
+    # narrow-full's output interval in time.
+    "narrow-fine": dict(dx=0.00375, lx=0.21, ly=0.12, lz=0.06, outfreq=667),
 }
 # CSM model (Rostami), REFERENCE.md: mean normal force (kN) for tip widths 12.7 and 19 mm.
 CSM = {3: (121, 170), 4: (133, 187), 6: (152, 213), 7: (160, 224)}
