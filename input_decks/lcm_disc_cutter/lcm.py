@@ -18,7 +18,8 @@ The plots need Debian's python3-matplotlib (scripts/setup.sh --bench-tools insta
 /usr/bin/python3 rather than another python3 on the PATH.
 
 Writes OUT/sweep.csv (penetration, mean normal, mean rolling, their standard deviations, the mean
-normal force's standard error by batch means and, with draws, from the draws' scatter, run time),
+normal force's standard error by batch means and, where a lattice position has two runs (draws,
+mirror phases), from their scatter, run time),
 OUT/lcm_forces.png and OUT/lcm_force_time.png; each run's files stay in OUT/p<P>/ (OUT/p<P>-y<k>/ for
 phase k > 0, with -d<d> after it for draw d > 0), and it prints the normal force's least-squares
 slope against penetration.
@@ -384,10 +385,10 @@ def combine(pen, runs, draws=1):
     each position's mean (replicate_error)."""
     means = [stats(r["normal"])[0] for r in runs]
     phases = len(runs) // draws
-    normal_means = [sum(means[j * draws:(j + 1) * draws]) / draws for j in range(phases)]
+    by_phase = [means[j * draws:(j + 1) * draws] for j in range(phases)]
     groups = {}
-    for j in range(phases):
-        groups.setdefault(lattice_position(j, phases), []).extend(means[j * draws:(j + 1) * draws])
+    for j, phase_means in enumerate(by_phase):
+        groups.setdefault(lattice_position(j, phases), []).extend(phase_means)
     pooled = lambda key: math.sqrt(sum(stats(r[key])[1] ** 2 for r in runs) / len(runs))
     se = standard_error([m for r in runs for m in batch_means(r["normal"])])
     return dict(penetration_mm=pen, normal_kN=sum(means) / len(runs), normal_std_kN=pooled("normal"),
@@ -395,7 +396,7 @@ def combine(pen, runs, draws=1):
                 side_kN=statistics.median(r["side"] for r in runs), samples=sum(len(r["normal"]) for r in runs),
                 wall_s=round(sum(r["wall"] for r in runs), 1), finite=int(all(r["finite"] for r in runs)),
                 normal_se_kN=se, phases=phases,
-                phase_normals_kN=" ".join("%.1f" % m for m in normal_means),
+                phase_normals_kN=" ".join("%.1f" % (sum(m) / draws) for m in by_phase),
                 draws=draws, replicate_se_kN=replicate_error(list(groups.values())))
 
 
@@ -442,7 +443,7 @@ def speed_change(fast, slow):
     to SLOW, the normal's with both errors (the two speeds' errors, independent, in quadrature)."""
     fast = [fast] if isinstance(fast, str) else list(fast)
     slow = [slow] if isinstance(slow, str) else list(slow)
-    def replicates(folder):  # [(draw, {(penetration, phase): run folder})], as run_folder names them
+    def replicates(folder):  # per draw, {(penetration, phase): run folder}, as run_folder names them
         draws = {}
         for name in os.listdir(folder):
             m = re.fullmatch(r"p([0-9.]+)(?:-y([0-9]+))?(?:-d([0-9]+))?", name)
@@ -514,8 +515,8 @@ def main():
                         "lattice (k dx / PHASES, k = 0 .. PHASES-1) and average them")
     a.add_argument("--draws", type=int, default=1,
                    help="run each penetration and phase this many times, draw d at the Safety Factor less d x %g "
-                        "(another draw of a chaotic run), and average them; the draws' scatter gives a second "
-                        "standard error" % DRAW_STEP)
+                        "(another draw of a chaotic run), and average them; their scatter gives a second "
+                        "standard error (replicate_se_kN)" % DRAW_STEP)
     a.add_argument("--stop-at", type=float, default=None, metavar="FRACTION",
                    help="end each run when the disc centre reaches this fraction of the block's length "
                         "(0.25 < FRACTION <= 0.75; the steady window ends there too): a shorter run for a check, "
@@ -615,11 +616,11 @@ def main():
                for pen in sorted(args.pen)]
     histories = {pen: runs[(pen, 0, 0)]["rows"] for pen in args.pen}
     for r in results:
-        draws = ("; %d draws" % r["draws"] if r["draws"] > 1 else "") + (
+        replicates = ("; %d draws" % r["draws"] if r["draws"] > 1 else "") + (
             "; from the replicates' scatter %.1f" % r["replicate_se_kN"] if math.isfinite(r["replicate_se_kN"]) else "")
         print("p = %g mm: normal %.1f +- %.1f kN (standard error %.1f; phases %s%s), rolling %.2f +- %.2f kN, "
               "side (median) %.2f kN (%d samples)" % (r["penetration_mm"], r["normal_kN"], r["normal_std_kN"],
-                                                      r["normal_se_kN"], r["phase_normals_kN"], draws, r["rolling_kN"],
+                                                      r["normal_se_kN"], r["phase_normals_kN"], replicates, r["rolling_kN"],
                                                       r["rolling_std_kN"], r["side_kN"], r["samples"]), flush=True)
     slope, slope_se = trend(results)[:2]
     if math.isfinite(slope):

@@ -267,14 +267,14 @@ class Decks(unittest.TestCase):
         final, short_final = travel / 5.0, short_travel / 5.0
         self.assertNotEqual(full, short)
         with tempfile.TemporaryDirectory() as run:
-            def ran(text, t_end):
+            def ran(text):  # that deck, with a history to the full run's end
                 with open(os.path.join(run, "lcm.yaml"), "w") as f:
                     f.write(text)
                 with open(os.path.join(run, "lcm_Disc.csv"), "w") as f:
                     f.write("time,normal,rolling,side\n")
                     for k in range(101):
                         f.write("%r,1,1,0\n" % (final * k / 100))
-            ran(full, final)
+            ran(full)
             rows = lcm.finished(run, short, short_final)
             self.assertIsNotNone(rows)
             interval = final / 100
@@ -282,9 +282,9 @@ class Decks(unittest.TestCase):
             self.assertGreater(float(rows[-1]["time"]), short_final - interval)
             self.assertEqual(len(lcm.finished(run, full, final)), 101)
             # A run that stopped earlier does not stand for a longer one, nor a longer run of another deck.
-            ran(short, final)
+            ran(short)
             self.assertIsNone(lcm.finished(run, full, final))
-            ran(full.replace("0.03", "0.04"), final)
+            ran(full.replace("0.03", "0.04"))
             self.assertIsNone(lcm.finished(run, short, short_final))
 
 
