@@ -11,8 +11,9 @@ cut, and plots them against penetration beside the CSM-model band of ../../../sh
 line of cut moved across the lattice by dx/K and averages them (a lattice-independent mean at a
 coarse spacing); --draws N runs each of those N times, draw d at a Safety Factor smaller by
 d * DRAW_STEP (another draw of a chaotic run), and averages them too; --reuse takes back a run whose
-folder already holds the same deck and a finished force history (a sweep that was stopped goes on
-where it stopped).
+folder already holds the same deck and a finished force history, and goes on from its checkpoint
+with a run that was stopped by a signal (`pkill -TERM -f "kerf lcm.yaml"` stops a sweep's runs,
+each writing a checkpoint), so a sweep that was stopped goes on where it stopped.
 
 The plots need Debian's python3-matplotlib (scripts/setup.sh --bench-tools installs it), hence
 /usr/bin/python3 rather than another python3 on the PATH.
@@ -250,24 +251,42 @@ def finished(run, text, final):
     run that went on longer is taken back too, its history cut at `final`: a deck that differs
     only in a later Final Time (--stop-at, or none, against a run to the block's end) runs the
     same steps up to `final` (the explicit step does not depend on it; src/solvers/verlet.cpp)."""
-    deck_path, csv_path = os.path.join(run, "lcm.yaml"), os.path.join(run, "lcm_Disc.csv")
-    if not (os.path.exists(deck_path) and os.path.exists(csv_path)):
+    csv_path = os.path.join(run, "lcm_Disc.csv")
+    if not (same_deck(run, text, longer_only=True) and os.path.exists(csv_path)):
         return None
-    final_time = lambda line: float(line.split(":")[1]) if line.strip().startswith("Final Time:") else None
-    statements = lambda deck_text: [l for l in deck_text.splitlines() if not l.lstrip().startswith("#")]
-    with open(deck_path) as f:
-        ran, wanted = statements(f.read()), statements(text)
-    if len(ran) != len(wanted):
-        return None
-    for a, b in zip(ran, wanted):
-        if a != b and not (final_time(a) is not None and final_time(b) is not None and final_time(a) >= final_time(b)):
-            return None  # another deck, or one that stopped earlier
     with open(csv_path) as f:
         rows = list(csv.DictReader(f))
     if not reaches(rows, final):
         return None
     interval = float(rows[-1]["time"]) - float(rows[-2]["time"])
     return [r for r in rows if float(r["time"]) <= final + 0.5 * interval]
+
+
+def same_deck(run, text, longer_only):
+    """Whether the lcm.yaml in `run` is the deck `text` but for comments and its Final Time: a
+    later one only (longer_only, a run to take back), or any (a checkpoint to resume from, which
+    kerf allows to go on to another Final Time; docs/checkpoints.md)."""
+    deck_path = os.path.join(run, "lcm.yaml")
+    if not os.path.exists(deck_path):
+        return False
+    final_time = lambda line: float(line.split(":")[1]) if line.strip().startswith("Final Time:") else None
+    statements = lambda deck_text: [l for l in deck_text.splitlines() if not l.lstrip().startswith("#")]
+    with open(deck_path) as f:
+        ran, wanted = statements(f.read()), statements(text)
+    if len(ran) != len(wanted):
+        return False
+    for a, b in zip(ran, wanted):
+        if a != b and not (final_time(a) is not None and final_time(b) is not None
+                           and (final_time(a) >= final_time(b) or not longer_only)):
+            return False  # another deck, or (longer_only) one that stopped earlier
+    return True
+
+
+def checkpoints(run):
+    """The checkpoints kerf wrote in `run` when it was stopped by a signal (lcm.restart/)."""
+    folder = os.path.join(run, "lcm.restart")
+    return sorted(f for f in os.listdir(folder) if f.startswith("checkpoint-") and f.endswith(".nc")) \
+        if os.path.isdir(folder) else []
 
 
 def reaches(rows, t_end):
@@ -308,12 +327,27 @@ def run_one(args, pen, phase, draw=0):
             with open(wall_path) as f:
                 wall = float(f.read())
     else:
+        # A run stopped by a signal (kerf writes a checkpoint and exits 4) goes on from its
+        # checkpoint with --reuse, its wall time so far kept in wall_s.txt; any other run starts
+        # over, without the checkpoints of an earlier deck.
+        resume = args.reuse and bool(checkpoints(run)) and same_deck(run, text, longer_only=False)
+        before = 0.0
+        if resume:
+            say("%s: resuming the stopped run in %s from %s" % (name, run, checkpoints(run)[-1]))
+            if os.path.exists(wall_path):
+                with open(wall_path) as f:
+                    before = float(f.read())
         with open(os.path.join(run, "lcm.yaml"), "w") as f:
             f.write(text)
-        cmd = kerf_command(args.kerf, "lcm.yaml", args.np, "--quiet")
+        cmd = kerf_command(args.kerf, "lcm.yaml", args.np, "--quiet", "--restart" if resume else "--fresh")
         start = time.time()
         r = subprocess.run(cmd, cwd=run, capture_output=True, text=True)
-        wall = round(time.time() - start, 1)  # as kept in wall_s.txt, so a reused run sums the same
+        wall = round(before + time.time() - start, 1)  # as kept in wall_s.txt, so a reused run sums the same
+        if r.returncode == 4 and checkpoints(run):
+            with open(wall_path, "w") as f:
+                f.write("%.1f\n" % wall)
+            raise RuntimeError("%s was stopped (kerf wrote %s after %.0f s); run the sweep again with --reuse to "
+                               "go on from there" % (name, os.path.join(run, "lcm.restart", checkpoints(run)[-1]), wall))
         if r.returncode != 0:
             raise RuntimeError("kerf failed for %s:\n%s" % (name, r.stderr))
         with open(wall_path, "w") as f:
@@ -526,7 +560,8 @@ def main():
                         "force relaxes meanwhile (a rate-independent response would hold it); the steady window "
                         "ends at the stop")
     a.add_argument("--reuse", action="store_true",
-                   help="take back a run whose folder holds the same deck and a finished force history")
+                   help="take back a run whose folder holds the same deck and a finished force history, and "
+                        "resume one that was stopped by a signal from its checkpoint")
     a.add_argument("--damage", default="tension", choices=sorted(DAMAGE))
     a.add_argument("--stretch-scaling", default="fixed", choices=["fixed", "energy"],
                    help="fixed: the paper's critical stretch at every spacing; energy: scaled with the horizon so "

@@ -2,8 +2,9 @@
 """Tests of lcm.py's sweep machinery: the statistics of the steady window (batch-means standard
 error, the phases' and draws' combination, the weighted trend, the speed change of sweeps and
 their replicates) against hand-computed values, the run folders' names, the lattice phase's deck,
-the finished-run test behind --reuse, and (with KERF set to the kerf binary) a tiny sweep at two
-phases on two jobs that --reuse then takes back without running kerf again, and one at two draws.
+the finished-run test behind --reuse, a stopped run's wall time and resume (with a stand-in for
+kerf), and (with KERF set to the kerf binary) a tiny sweep at two phases on two jobs that --reuse
+then takes back without running kerf again, one at two draws, and one resumed from a checkpoint.
 
   KERF=build/kerf /usr/bin/python3 test_lcm.py
 """
@@ -425,6 +426,52 @@ class SpeedChange(unittest.TestCase):
         self.assertIn("needs sweeps at two speeds, not 5 m/s", one.stderr)
 
 
+class StoppedRuns(unittest.TestCase):
+    """A run stopped by a signal, with a stand-in for kerf that writes a checkpoint and exits 4 as
+    kerf does on SIGTERM (docs/checkpoints.md), and records the options it was given."""
+    def setUp(self):
+        self.root = tempfile.mkdtemp()
+        self.kerf = os.path.join(self.root, "kerf")
+        with open(self.kerf, "w") as f:
+            f.write("#!/bin/sh\nsleep 0.2\necho \"$@\" >> ../options.txt\nmkdir -p lcm.restart\n"
+                    "touch lcm.restart/checkpoint-000000007.nc\nexit 4\n")
+        os.chmod(self.kerf, 0o755)
+        self.out = os.path.join(self.root, "s")
+
+    def tearDown(self):
+        shutil.rmtree(self.root)
+
+    def sweep(self, *options):
+        return subprocess.run([sys.executable, os.path.join(HERE, "lcm.py"), "--variant", "tiny", "--pen", "3",
+                               "--no-plot", "--kerf", self.kerf, "--out", self.out, *options],
+                              capture_output=True, text=True)
+
+    def wall(self):
+        with open(os.path.join(self.out, "p3", "wall_s.txt")) as f:
+            return float(f.read())
+
+    def test_a_stopped_run_keeps_its_wall_time_and_reuse_resumes_it(self):
+        r = self.sweep()
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("p = 3 mm, phase 0 was stopped (kerf wrote", r.stderr)
+        self.assertIn("lcm.restart/checkpoint-000000007.nc", r.stderr)
+        self.assertIn("again with --reuse", r.stderr)
+        first = self.wall()
+        self.assertGreaterEqual(first, 0.2)
+        r = self.sweep("--reuse")
+        self.assertIn("resuming the stopped run", r.stdout)
+        self.assertGreater(self.wall(), first + 0.15)  # the parts' wall times add up
+        with open(os.path.join(self.out, "options.txt")) as f:
+            self.assertEqual(f.read().split("\n")[:2], ["lcm.yaml --quiet --fresh", "lcm.yaml --quiet --restart"])
+
+    def test_without_reuse_or_with_another_deck_the_run_starts_over(self):
+        self.sweep()
+        self.sweep()  # no --reuse
+        self.sweep("--reuse", "--speed", "2.5")  # another deck: its checkpoint does not fit
+        with open(os.path.join(self.out, "options.txt")) as f:
+            self.assertEqual(f.read().split("\n")[:3], ["lcm.yaml --quiet --fresh"] * 3)
+
+
 @unittest.skipUnless(os.environ.get("KERF"), "KERF (the kerf binary) not set")
 class TinySweep(unittest.TestCase):
     """lcm.py on the tiny variant at 3 mm and 10 m/s, each sweep into a folder under a fresh root."""
@@ -465,6 +512,29 @@ class TinySweep(unittest.TestCase):
         a, b = (next(csv.DictReader(text.splitlines())) for text in (reused, ran))
         for key in ("normal_kN", "normal_se_kN", "rolling_kN", "samples"):
             self.assertEqual(a[key], b[key], key)  # the same steps, so the same window, bit for bit
+
+    def test_a_run_resumed_from_its_checkpoint_is_the_run_never_stopped(self):
+        """The state a signal leaves, made without timing: the --stop-at 0.5 run with a checkpoint
+        at its end (kerf writes one there with Restart on), stands for a run to the block's end
+        stopped half-way; --reuse goes on from it to the end."""
+        self.sweep("stopped", "--stop-at", "0.5")
+        run = os.path.join(self.root, "stopped", "p3")
+        with open(os.path.join(run, "lcm.yaml")) as f:
+            deck = f.read()
+        with open(os.path.join(run, "lcm.yaml"), "w") as f:
+            f.write(deck.replace("\nPeridigm:\n", "\nPeridigm:\n  Restart: true\n", 1))
+        subprocess.run([os.environ["KERF"], "lcm.yaml", "--quiet", "--fresh"], cwd=run, check=True)
+        self.assertTrue(lcm.checkpoints(run))
+        with open(os.path.join(run, "lcm.yaml"), "w") as f:
+            f.write(deck)  # the deck lcm.py wrote, as a stopped run leaves it
+        said, resumed = self.sweep("stopped", "--reuse")
+        self.assertIn("resuming the stopped run", said)
+        _, whole = self.sweep("whole")
+        a, b = (next(csv.DictReader(text.splitlines())) for text in (resumed, whole))
+        for key in ("normal_kN", "normal_se_kN", "rolling_kN", "side_kN", "samples"):
+            self.assertEqual(a[key], b[key], key)
+        with open(os.path.join(run, "lcm_Disc.csv")) as f, open(os.path.join(self.root, "whole", "p3", "lcm_Disc.csv")) as g:
+            self.assertEqual(f.read(), g.read())
 
     def test_a_second_draw_runs_at_a_smaller_safety_factor_and_is_averaged(self):
         said, sweep = self.sweep("s", "--draws", "2", "--jobs", "2")
