@@ -3,9 +3,11 @@
 # Usage: scripts/setup.sh [--no-build] [--debug] [--test-tools] [--bench-tools]
 #   --test-tools also installs what only the tests use: ParaView (pvbatch, python3-paraview),
 #   xvfb and Mesa to check that ParaView opens Kerf's files, netCDF's ncdump for the
-#   comparator's independent cross-check, and numpy for the Taylor bar's post-processing.
+#   comparator's independent cross-check, numpy for the Taylor bar's post-processing, and scipy
+#   for the LCM scene's Exodus reader (crushed_zone.py).
 #   --bench-tools also installs what only bench/run.sh uses: matplotlib and numpy for Debian's
-#   python3 (the plots), and netCDF's ncdump (the stability test's NaN check).
+#   python3 (the plots), scipy (the LCM scene's Exodus reader), and netCDF's ncdump (the
+#   stability test's NaN check).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
@@ -28,8 +30,8 @@ for a in "$@"; do
   case "$a" in
     --no-build) do_build=0 ;;
     --debug) build_type=Debug ;;
-    --test-tools) packages+=(paraview python3-paraview xvfb xauth libgl1-mesa-dri netcdf-bin python3 python3-numpy) ;;
-    --bench-tools) packages+=(python3 python3-matplotlib python3-numpy netcdf-bin) ;;
+    --test-tools) packages+=(paraview python3-paraview xvfb xauth libgl1-mesa-dri netcdf-bin python3 python3-numpy python3-scipy) ;;
+    --bench-tools) packages+=(python3 python3-matplotlib python3-numpy python3-scipy netcdf-bin) ;;
     *) echo "setup: unknown option $a" >&2; exit 2 ;;
   esac
 done

@@ -3,8 +3,9 @@
 error, the phases' and draws' combination, the weighted trend, the speed change of sweeps and
 their replicates) against hand-computed values, the run folders' names, the lattice phase's deck,
 the finished-run test behind --reuse, a stopped run's wall time and resume (with a stand-in for
-kerf), and (with KERF set to the kerf binary) a tiny sweep at two phases on two jobs that --reuse
-then takes back without running kerf again, one at two draws, and one resumed from a checkpoint.
+kerf), crushed_zone.py on a made-up Exodus file, and (with KERF set to the kerf binary) a tiny
+sweep at two phases on two jobs that --reuse then takes back without running kerf again, one at
+two draws, and one resumed from a checkpoint.
 
   KERF=build/kerf /usr/bin/python3 test_lcm.py
 """
@@ -470,6 +471,84 @@ class StoppedRuns(unittest.TestCase):
         self.sweep("--reuse", "--speed", "2.5")  # another deck: its checkpoint does not fit
         with open(os.path.join(self.out, "options.txt")) as f:
             self.assertEqual(f.read().split("\n")[:3], ["lcm.yaml --quiet --fresh"] * 3)
+
+
+def write_exodus(path, x, y, z, u, damage):
+    """A minimal Exodus file as Kerf writes one (64-bit offset NetCDF; two records, the second
+    holding u, a 3 x n array, and damage) for crushed_zone.py."""
+    import numpy as np
+    import scipy.io
+    f = scipy.io.netcdf_file(path, "w", version=2)
+    f.createDimension("time_step", None)
+    f.createDimension("num_nodes", len(x))
+    f.createDimension("num_nod_var", 3)
+    f.createDimension("num_elem_var", 1)
+    f.createDimension("len_name", 33)
+    f.createVariable("time_whole", "d", ("time_step",))[:] = [0.0, 1.0]
+    for name, values in zip(("coordx", "coordy", "coordz"), (x, y, z)):
+        f.createVariable(name, "d", ("num_nodes",))[:] = values
+    def names(var, dim, labels):
+        v = f.createVariable(var, "c", (dim, "len_name"))
+        v[:] = np.array([list(l.ljust(33, "\0")) for l in labels], dtype="S1")
+    names("name_nod_var", "num_nod_var", ["DisplacementX", "DisplacementY", "DisplacementZ"])
+    names("name_elem_var", "num_elem_var", ["Damage"])
+    for i in range(3):
+        v = f.createVariable("vals_nod_var%d" % (i + 1), "d", ("time_step", "num_nodes"))
+        v[0] = np.zeros(len(x))
+        v[1] = u[i]
+    v = f.createVariable("vals_elem_var1eb1", "d", ("time_step", "num_nodes"))
+    v[0] = np.zeros(len(x))
+    v[1] = damage
+    f.close()
+
+
+class CrushedZone(unittest.TestCase):
+    """crushed_zone.py on a made-up cut: a 10 x 4 x 4 lattice, dx 10 mm, the tip 12.7 mm wide
+    covering the two middle columns (y = +-5 mm)."""
+    def setUp(self):
+        import numpy as np
+        self.root = tempfile.mkdtemp()
+        dx = 0.01
+        g = np.meshgrid(np.arange(10) * dx + dx / 2, np.arange(4) * dx - 0.015, -np.arange(4) * dx - dx / 2,
+                        indexing="ij")
+        x, y, z = (a.ravel() for a in g)
+        under = np.abs(y) < 0.00635
+        depth = -z
+        u = np.zeros((3, len(x)))
+        # Layer 1 under the tip: every point thrown 2 dx up; layer 2: those with x < 0.04 m (2 of
+        # the 6 in the part read below, x in 0.02-0.08 m) carried 1.5 dx back; beside the tip
+        # every point moves 3 dx and must not count.
+        u[2, under & (depth < dx)] = 2 * dx
+        u[0, under & (depth > dx) & (depth < 2 * dx) & (x < 0.04)] = -1.5 * dx
+        u[1, ~under] = 3 * dx
+        damage = np.where(under, np.clip(1.0 - (depth - dx / 2) / (4 * dx), 0, 1), 0.0)
+        self.run = os.path.join(self.root, "p7")
+        os.makedirs(self.run)
+        write_exodus(os.path.join(self.run, "lcm.e"), x, y, z, u, damage)
+        with open(os.path.join(self.run, "lcm.yaml"), "w") as f:
+            f.write("  Rigid Bodies:\n    Disc:\n      Tip Width: 0.0127\n    Floor:\n")
+
+    def tearDown(self):
+        shutil.rmtree(self.root)
+
+    def test_layers_under_the_tip_and_the_disturbed_depth(self):
+        import crushed_zone
+        rows, disturbed, dx = crushed_zone.crushed_zone(self.run, 0.2, 0.8)
+        self.assertAlmostEqual(dx, 0.01)
+        self.assertEqual([r[1] for r in rows], [12] * 4)  # x 0.025..0.075: 6 points, 2 columns
+        for (depth, _, moved, damage), want in zip(rows, [(0.005, 1.0, 1.0), (0.015, 1 / 3, 0.75),
+                                                          (0.025, 0.0, 0.5), (0.035, 0.0, 0.25)]):
+            self.assertAlmostEqual(depth, want[0])
+            self.assertAlmostEqual(moved, want[1])
+            self.assertAlmostEqual(damage, want[2])
+        self.assertAlmostEqual(disturbed, 0.01)  # the first layer's bottom: the second has 1/3 < 1/2
+
+    def test_the_command_prints_each_run(self):
+        r = subprocess.run([sys.executable, os.path.join(HERE, "crushed_zone.py"), "--from", "0.2", "--to", "0.8",
+                            self.run], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("disturbed to 10.00 mm deep (dx 10.00 mm)", r.stdout)
+        self.assertIn("depth  15.00 mm:   12 points,  33 % moved more than dx, mean damage 0.75", r.stdout)
 
 
 @unittest.skipUnless(os.environ.get("KERF"), "KERF (the kerf binary) not set")
