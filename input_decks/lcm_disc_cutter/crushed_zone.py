@@ -10,7 +10,7 @@ disturbed depth: the bottom of the deepest layer where at least half of them mov
 The reader is scipy's NetCDF-3 one (Kerf writes 64-bit-offset Exodus files); scripts/setup.sh
 --bench-tools installs python3-scipy.
 """
-import argparse, os, re, sys
+import argparse, itertools, os, re, sys
 
 import numpy as np
 import scipy.io
@@ -18,7 +18,8 @@ import scipy.io
 def disc_line_and_tip(run):
     """The disc's line of cut y (m; Position Y, 0 when absent) and its tip width (m) from the run's deck."""
     with open(os.path.join(run, "lcm.yaml")) as f:
-        disc = f.read().split("Rigid Bodies:")[1].split("Floor:")[0]
+        after = f.read().split("\n    Disc:\n", 1)[1].splitlines()
+    disc = "\n".join(itertools.takewhile(lambda line: line.startswith("      "), after))  # its own lines
     value = lambda key: re.search(r'^\s+%s: "?([-0-9.e+]+)"?\s*$' % key, disc, re.M)
     y = value("Position Y")
     return (float(y.group(1)) if y else 0.0), float(value("Tip Width").group(1))
