@@ -15,6 +15,12 @@ import argparse, itertools, os, re, sys
 import numpy as np
 import scipy.io
 
+
+def variable_names(f, var):
+    """An Exodus name list (name_nod_var, name_elem_var) as strings."""
+    return ["".join(c.decode() for c in row).strip("\0 ") for row in f.variables[var][:]]
+
+
 def disc_line_and_tip(run):
     """The disc's line of cut y (m; Position Y, 0 when absent) and its tip width (m) from the run's deck."""
     with open(os.path.join(run, "lcm.yaml")) as f:
@@ -31,9 +37,8 @@ def crushed_zone(run, x_from=0.25, x_to=0.5):
     f = scipy.io.netcdf_file(os.path.join(run, "lcm.e"), "r", mmap=False)
     x, y, z = (np.array(f.variables[c][:]) for c in ("coordx", "coordy", "coordz"))
     last = f.variables["time_whole"].shape[0] - 1
-    names = ["".join(c.decode() for c in row).strip("\0 ") for row in f.variables["name_nod_var"][:]]
+    names, elem = variable_names(f, "name_nod_var"), variable_names(f, "name_elem_var")
     u = np.array([f.variables["vals_nod_var%d" % (names.index("Displacement" + c) + 1)][last] for c in "XYZ"])
-    elem = ["".join(c.decode() for c in row).strip("\0 ") for row in f.variables["name_elem_var"][:]]
     damage = np.array(f.variables["vals_elem_var%deb1" % (elem.index("Damage") + 1)][last])
     f.close()
     xs = np.unique(x)
@@ -46,8 +51,9 @@ def crushed_zone(run, x_from=0.25, x_to=0.5):
     rows, disturbed = [], 0.0
     for layer in np.unique(z[under])[::-1]:
         m = under & np.isclose(z, layer, rtol=0, atol=dx / 4)
-        rows.append((top - layer, int(m.sum()), moved[m].mean(), damage[m].mean()))
-        if moved[m].mean() >= 0.5:
+        share = moved[m].mean()
+        rows.append((top - layer, int(m.sum()), share, damage[m].mean()))
+        if share >= 0.5:
             disturbed = top - layer + dx / 2
     return rows, disturbed, dx
 

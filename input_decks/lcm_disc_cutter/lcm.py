@@ -330,10 +330,11 @@ def run_one(args, pen, phase, draw=0):
         # A run stopped by a signal (kerf writes a checkpoint and exits 4) goes on from its
         # checkpoint with --reuse, its wall time so far kept in wall_s.txt; any other run starts
         # over, without the checkpoints of an earlier deck.
-        resume = args.reuse and bool(checkpoints(run)) and same_deck(run, text, longer_only=False)
+        stopped = checkpoints(run)
+        resume = args.reuse and bool(stopped) and same_deck(run, text, longer_only=False)
         before = 0.0
         if resume:
-            say("%s: resuming the stopped run in %s from %s" % (name, run, checkpoints(run)[-1]))
+            say("%s: resuming the stopped run in %s from %s" % (name, run, stopped[-1]))
             if os.path.exists(wall_path):
                 with open(wall_path) as f:
                     before = float(f.read())
@@ -343,11 +344,12 @@ def run_one(args, pen, phase, draw=0):
         start = time.time()
         r = subprocess.run(cmd, cwd=run, capture_output=True, text=True)
         wall = round(before + time.time() - start, 1)  # as kept in wall_s.txt, so a reused run sums the same
-        if r.returncode == 4 and checkpoints(run):
+        saved = checkpoints(run) if r.returncode == 4 else []
+        if saved:
             with open(wall_path, "w") as f:
                 f.write("%.1f\n" % wall)
             raise RuntimeError("%s was stopped (kerf wrote %s after %.0f s); run the sweep again with --reuse to "
-                               "go on from there" % (name, os.path.join(run, "lcm.restart", checkpoints(run)[-1]), wall))
+                               "go on from there" % (name, os.path.join(run, "lcm.restart", saved[-1]), wall))
         if r.returncode != 0:
             raise RuntimeError("kerf failed for %s:\n%s" % (name, r.stderr))
         with open(wall_path, "w") as f:
