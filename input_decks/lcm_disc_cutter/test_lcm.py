@@ -196,6 +196,18 @@ class Decks(unittest.TestCase):
         self.assertEqual(code, 2)
         self.assertIn("only with --disc-friction", err)
 
+    def test_energy_scaling_keeps_the_papers_deck_and_scales_both_stretches_at_a_finer_horizon(self):
+        # At the paper's horizon (16 mm) the scaled stretches are the paper's: the deck is byte-identical,
+        # so runs of the scene's sweep stand for the energy-scaled setting at Δx = 5 mm.
+        energy = ("narrow-full", 6, 5.0, "tension-compression", "energy", 0.03, "pals-keep", 1.0)
+        self.assertEqual(lcm.deck(*energy)[0], lcm.deck(*self.ARGS)[0])
+        # At delta = 12 mm both s_c (0.0022) and s_cc (0.03) grow by sqrt(16/12), and nothing else changes.
+        fine_fixed = statements(lcm.deck("narrow-fine", *self.ARGS[1:])[0])
+        fine_energy = statements(lcm.deck("narrow-fine", *energy[1:])[0])
+        self.assertEqual([l for l in fine_energy if l not in fine_fixed],
+                         ["      Critical Stretch: 0.00254034", "      Critical Compressive Stretch: 0.034641"])
+        self.assertEqual(len(fine_energy), len(fine_fixed))
+
     def test_safety_factor_replaces_only_the_solver_line(self):
         plain = statements(lcm.deck(*self.ARGS)[0])
         other = statements(lcm.deck(*self.ARGS, safety_factor=0.69)[0])
@@ -249,7 +261,8 @@ class Decks(unittest.TestCase):
         text, _, travel = lcm.deck(*self.ARGS)
         final = travel / 5.0
         with tempfile.TemporaryDirectory() as run:
-            open(os.path.join(run, "lcm.yaml"), "w").write(text)
+            with open(os.path.join(run, "lcm.yaml"), "w") as f:
+                f.write(text)
             def history(t_end):
                 with open(os.path.join(run, "lcm_Disc.csv"), "w") as f:
                     f.write("time,normal,rolling,side\n")
