@@ -199,7 +199,7 @@ class Decks(unittest.TestCase):
     def test_energy_scaling_keeps_the_papers_deck_and_scales_both_stretches_at_a_finer_horizon(self):
         # At the paper's horizon (16 mm) the scaled stretches are the paper's: the deck is byte-identical,
         # so runs of the scene's sweep stand for the energy-scaled setting at Δx = 5 mm.
-        energy = ("narrow-full", 6, 5.0, "tension-compression", "energy", 0.03, "pals-keep", 1.0)
+        energy = self.ARGS[:4] + ("energy",) + self.ARGS[5:]  # ARGS with --stretch-scaling energy
         self.assertEqual(lcm.deck(*energy)[0], lcm.deck(*self.ARGS)[0])
         # At delta = 12 mm both s_c (0.0022) and s_cc (0.03) grow by sqrt(16/12), and nothing else changes.
         fine_fixed = statements(lcm.deck("narrow-fine", *self.ARGS[1:])[0])
